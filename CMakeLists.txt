@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.25)
+project(idapbc VERSION 0.1.0 LANGUAGES CXX)
+
+# idapbc: symbolic solution of IDA-PBC matching equations.
+# Each pipeline stage is one static library under lib/<stage>; a stage links
+# only the stages before it (see STYLE.md in the brief).
+
+option(IDAPBC_BUILD_TESTS "Build the test suite" ON)
+option(IDAPBC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1")
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+pkg_check_modules(CLN REQUIRED IMPORTED_TARGET cln)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+if(TARGET yaml-cpp::yaml-cpp)
+  set(IDAPBC_YAML yaml-cpp::yaml-cpp)
+else()
+  set(IDAPBC_YAML yaml-cpp)
+endif()
+
+add_library(idapbc_warnings INTERFACE)
+target_compile_options(idapbc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+if(IDAPBC_SANITIZE)
+  target_compile_options(idapbc_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(idapbc_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# idapbc_stage(NAME SOURCES... DEPS ...): one pipeline stage library.
+function(idapbc_stage name)
+  cmake_parse_arguments(S "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(idapbc_${name} STATIC ${S_SOURCES})
+  add_library(idapbc::${name} ALIAS idapbc_${name})
+  target_include_directories(idapbc_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/${name}/include)
+  target_link_libraries(idapbc_${name} PUBLIC ${S_DEPS} PRIVATE idapbc_warnings)
+endfunction()
+
+idapbc_stage(core SOURCES lib/core/src/error.cpp lib/core/src/suggest.cpp
+             DEPS fmt::fmt)
+idapbc_stage(expr SOURCES lib/expr/src/symbol_table.cpp lib/expr/src/parse.cpp
+             lib/expr/src/algebra.cpp lib/expr/src/tex_name.cpp
+             DEPS idapbc::core PkgConfig::GINAC PkgConfig::CLN)
+idapbc_stage(spec SOURCES lib/spec/src/source.cpp lib/spec/src/read_spec.cpp
+             DEPS idapbc::expr ${IDAPBC_YAML})
+idapbc_stage(model SOURCES lib/model/src/build_model.cpp lib/model/src/checks.cpp
+             DEPS idapbc::spec)
+idapbc_stage(matching SOURCES lib/matching/src/annihilator.cpp lib/matching/src/matching.cpp
+             DEPS idapbc::model)
+idapbc_stage(pfaffian SOURCES lib/pfaffian/src/pfaffian.cpp
+             DEPS idapbc::matching)
+idapbc_stage(emit SOURCES lib/emit/src/json.cpp lib/emit/src/latex.cpp lib/emit/src/text.cpp
+             DEPS idapbc::pfaffian nlohmann_json::nlohmann_json)
+idapbc_stage(pipeline SOURCES lib/pipeline/src/pipeline.cpp
+             DEPS idapbc::emit)
+
+add_executable(idapbc apps/idapbc/main.cpp)
+target_link_libraries(idapbc PRIVATE idapbc::pipeline CLI11::CLI11 idapbc_warnings)
+target_compile_definitions(idapbc PRIVATE IDAPBC_VERSION="${PROJECT_VERSION}")
+set_target_properties(idapbc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/apps/idapbc)
+
+if(IDAPBC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,88 @@
+// idapbc: the command line. Options -> pipeline -> emitter; exit codes are
+// mapped here and nowhere else (listed in the README). No mathematics here.
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iostream>
+
+#include "idapbc/pipeline/pipeline.hpp"
+
+namespace {
+
+using idapbc::ExitCode;
+
+int code(ExitCode c) { return static_cast<int>(c); }
+
+struct Options {
+  std::string spec;
+  std::string format = "text";
+  std::string output;
+  bool standalone = false;
+};
+
+int write_output(const Options& o, const std::string& text) {
+  if (o.output.empty() || o.output == "-") {
+    std::cout << text;
+    if (!text.empty() && text.back() != '\n') std::cout << '\n';
+    return code(ExitCode::ok);
+  }
+  std::ofstream out(o.output);
+  out << text;
+  if (!text.empty() && text.back() != '\n') out << '\n';
+  if (!out) {
+    std::cerr << o.output << ": error[io]: cannot write the output file\n";
+    return code(ExitCode::bad_input);
+  }
+  return code(ExitCode::ok);
+}
+
+int run_pdes(const Options& o) {
+  const auto source = idapbc::spec::read_source(o.spec);
+  const auto result = idapbc::pipeline::run_pdes(source);
+  for (const auto& w : result.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
+  std::string text;
+  if (o.format == "json") text = idapbc::emit::pdes_json(result).dump(2);
+  else if (o.format == "latex") text = idapbc::emit::pdes_latex(result, o.standalone);
+  else text = idapbc::emit::pdes_text(result);
+  return write_output(o, text);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"idapbc: solves the matching equations of IDA-PBC symbolically"};
+  app.set_version_flag("--version", std::string("idapbc ") + IDAPBC_VERSION);
+  app.require_subcommand(1);
+  Options o;
+  CLI::App* pdes = app.add_subcommand(
+      "pdes", "Derive the matching PDEs and their Pfaffian (characteristic) systems");
+  pdes->add_option("spec", o.spec, "Spec file (YAML or JSON); '-' reads standard input")->required();
+  pdes->add_option("--format", o.format, "Output format")
+      ->check(CLI::IsMember({"text", "json", "latex"}));
+  pdes->add_option("-o,--output", o.output, "Write the output to FILE instead of standard output");
+  pdes->add_flag("--standalone", o.standalone, "LaTeX: a complete document for pdflatex");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "idapbc: error[usage]: " << e.what() << "; see 'idapbc --help'\n";
+    return code(ExitCode::bad_input);
+  }
+
+  try {
+    if (pdes->parsed()) return run_pdes(o);
+  } catch (const idapbc::UserError& e) {
+    std::cerr << e.format() << "\n";
+    return code(ExitCode::bad_input);
+  } catch (const std::exception& e) {
+    std::cerr << "idapbc: internal error (please report): " << e.what() << "\n";
+    return code(ExitCode::internal);
+  }
+  return code(ExitCode::bad_input);
+}

@@ -1,0 +1,65 @@
+// The wording of every user error, one named factory per case, so each
+// message lives in one place and tests can pin it.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "idapbc/core/error.hpp"
+
+namespace idapbc::errors {
+
+using Loc = SourceLocation;
+
+// Input files
+UserError cannot_read(const Loc&, std::string_view reason);
+UserError input_too_large(const Loc&, std::size_t bytes, std::size_t limit);
+UserError empty_spec(const Loc&);
+UserError syntax(const Loc&, std::string_view what);  // YAML/JSON syntax
+UserError nesting_too_deep(const Loc&, int limit);
+
+// Document structure
+UserError wrong_type(const Loc&, std::string_view key, std::string_view expected,
+                     std::string_view got);
+UserError missing_key(const Loc&, std::string_view key);
+UserError unknown_key(const Loc&, std::string_view key, std::string_view suggestion);
+UserError duplicate_key(const Loc&, std::string_view key, int first_line);
+UserError key_not_allowed(const Loc&, std::string_view key, std::string_view kind);
+UserError missing_kind(const Loc&);
+UserError conflicting_kind(const Loc&, std::string_view first, std::string_view second);
+UserError bad_value(const Loc&, std::string_view what);
+
+// Names
+UserError bad_name(const Loc&, std::string_view name);
+UserError reserved_name(const Loc&, std::string_view name);
+UserError duplicate_name(const Loc&, std::string_view name, std::string_view as_what,
+                         const Loc& first);
+UserError parameter_not_numeric(const Loc&, std::string_view name);
+
+// Expressions
+UserError expr_syntax(const Loc&, std::string_view what);
+UserError unknown_symbol(const Loc&, std::string_view name, std::string_view suggestion);
+UserError unknown_function(const Loc&, std::string_view name, std::string_view suggestion);
+UserError not_a_function(const Loc&, std::string_view name);
+UserError missing_arguments(const Loc&, std::string_view name);
+UserError arity(const Loc&, std::string_view name, unsigned expected, unsigned got);
+UserError division_by_zero(const Loc&);
+UserError undefined_value(const Loc&, std::string_view what);
+UserError exponent_too_large(const Loc&, std::string_view exponent, int limit);
+UserError expression_too_deep(const Loc&, int limit);
+UserError expression_too_large(const Loc&, std::size_t limit);
+UserError number_too_long(const Loc&, std::size_t limit);
+
+// Model checks
+UserError matrix_shape(const Loc&, std::string_view what);
+UserError not_skew(const Loc&, std::string_view matrix, int i, int j, std::string_view sum);
+UserError not_symmetric(const Loc&, std::string_view matrix, int i, int j,
+                        std::string_view diff);
+UserError not_psd(const Loc&, std::string_view matrix, std::string_view where,
+                  std::string_view detail);
+UserError rank_deficient(const Loc&, std::string_view matrix, unsigned expected,
+                         unsigned got);
+UserError singular(const Loc&, std::string_view matrix);
+UserError state_dependent(const Loc&, std::string_view what);
+
+}  // namespace idapbc::errors

@@ -1,0 +1,28 @@
+// Emitters: the result of a stage as text, JSON (SPEC.md) or LaTeX.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "idapbc/pfaffian/pfaffian.hpp"
+
+namespace idapbc::emit {
+
+// An expression in the spec's input syntax (GiNaC's default printing).
+std::string to_string(const GiNaC::ex& e);
+// An expression in LaTeX.
+std::string to_latex(const GiNaC::ex& e);
+
+// sum_i P_i D_i written coefficient first, D_i the printed derivatives;
+// `latex` selects the printer. Zero coefficients are left out.
+std::string linear_form(const std::vector<GiNaC::ex>& coefficients,
+                        const std::vector<std::string>& derivatives, bool latex);
+
+nlohmann::json pdes_json(const pfaffian::Pfaffian& p);
+std::string pdes_text(const pfaffian::Pfaffian& p);
+// An align environment; `standalone` wraps it in a document pdflatex compiles.
+std::string pdes_latex(const pfaffian::Pfaffian& p, bool standalone);
+
+}  // namespace idapbc::emit

@@ -1,0 +1,46 @@
+// Algebra helpers shared by the stages: simplification, zero tests,
+// numeric evaluation at random points, cleaning of equation rows.
+//
+// Zero testing follows METHOD.md: a rational normal form first; when that
+// is inconclusive (trig or radical identities), evaluation at random points
+// in 40-digit arithmetic.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <vector>
+
+namespace idapbc::expr {
+
+// Rational normal form.
+GiNaC::ex simplify(const GiNaC::ex& e);
+
+// True if `e` is identically zero (symbolically, or numerically at random
+// points when the normal form is inconclusive).
+bool vanishes(const GiNaC::ex& e);
+inline bool equal(const GiNaC::ex& a, const GiNaC::ex& b) { return vanishes(a - b); }
+
+// True if `e` contains any of `symbols`.
+bool depends_on(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols);
+
+// The value of `e` at the given point (symbols and unknown function calls
+// not in `point` stay symbolic), evaluated to a floating number if possible.
+std::optional<double> evaluate(const GiNaC::ex& e, const GiNaC::exmap& point);
+
+// Clears the denominators and the common polynomial factor of a row of
+// expressions (an equation's coefficients and right side), and fixes the
+// sign so that the first nonzero entry does not start with a minus.
+void clean_row(std::vector<GiNaC::ex>& row);
+
+// True if `e` is printed with a leading minus (a negative number, a product
+// with a negative factor, or a sum of such terms).
+bool sign_is_negative(const GiNaC::ex& e);
+
+// The rank of a matrix of expressions.
+unsigned rank(const GiNaC::matrix& m);
+
+// Calls of unknown (user) functions and their derivatives inside `e`.
+GiNaC::exset unknown_function_calls(const GiNaC::ex& e);
+
+}  // namespace idapbc::expr

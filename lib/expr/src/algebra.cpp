@@ -1,0 +1,162 @@
+// Simplification, zero tests and row cleaning (see algebra.hpp).
+#include "idapbc/expr/algebra.hpp"
+
+#include <array>
+#include <random>
+#include <string_view>
+
+namespace idapbc::expr {
+
+namespace {
+
+bool is_builtin_function(const GiNaC::ex& e) {
+  static constexpr std::array<std::string_view, 12> names = {
+      "sin", "cos", "tan", "exp", "log", "asin", "acos", "atan", "sinh", "cosh", "tanh", "abs"};
+  if (GiNaC::is_a<GiNaC::fderivative>(e)) return false;
+  const std::string n = GiNaC::ex_to<GiNaC::function>(e).get_name();
+  for (auto b : names)
+    if (n == b) return true;
+  return false;
+}
+
+void collect(const GiNaC::ex& e, GiNaC::exset& symbols, GiNaC::exset& calls) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    symbols.insert(e);
+    return;
+  }
+  if (GiNaC::is_a<GiNaC::function>(e) && !is_builtin_function(e)) {
+    calls.insert(e);
+    return;
+  }
+  for (std::size_t i = 0; i < e.nops(); ++i) collect(e.op(i), symbols, calls);
+}
+
+// Restores GiNaC::Digits on scope exit.
+struct DigitsGuard {
+  long saved = GiNaC::Digits;
+  explicit DigitsGuard(long d) { GiNaC::Digits = d; }
+  ~DigitsGuard() { GiNaC::Digits = saved; }
+};
+
+}  // namespace
+
+bool sign_is_negative(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) return GiNaC::ex_to<GiNaC::numeric>(e).is_negative();
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    const GiNaC::ex last = e.op(e.nops() - 1);
+    return GiNaC::is_a<GiNaC::numeric>(last) && GiNaC::ex_to<GiNaC::numeric>(last).is_negative();
+  }
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    for (std::size_t i = 0; i < e.nops(); ++i)
+      if (!sign_is_negative(e.op(i))) return false;
+    return true;
+  }
+  return false;
+}
+
+GiNaC::ex simplify(const GiNaC::ex& e) { return GiNaC::normal(e); }
+
+GiNaC::exset unknown_function_calls(const GiNaC::ex& e) {
+  GiNaC::exset symbols, calls;
+  collect(e, symbols, calls);
+  return calls;
+}
+
+bool vanishes(const GiNaC::ex& e) {
+  if (e.is_zero()) return true;
+  GiNaC::ex n;
+  try {
+    n = GiNaC::normal(e);
+  } catch (const std::exception&) {
+    n = e;
+  }
+  if (n.is_zero()) return true;
+  GiNaC::exset symbols, calls;
+  collect(n, symbols, calls);
+  DigitsGuard digits(40);
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<int> pick(300, 2300);
+  int zeros = 0;
+  for (int attempt = 0; attempt < 8 && zeros < 4; ++attempt) {
+    GiNaC::exmap point;
+    for (const auto& s : symbols) point[s] = GiNaC::numeric(pick(rng), 1000);
+    for (const auto& c : calls) point[c] = GiNaC::numeric(pick(rng), 1000);
+    try {
+      GiNaC::ex v = GiNaC::evalf(n.subs(point, GiNaC::subs_options::no_pattern));
+      if (!GiNaC::is_a<GiNaC::numeric>(v)) return false;
+      if (GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) > GiNaC::numeric(1, 1000000) *
+                                                            GiNaC::pow(GiNaC::numeric(10), -24))
+        return false;
+      ++zeros;
+    } catch (const std::exception&) {
+      // a pole at this point: try another
+    }
+  }
+  return zeros >= 2;
+}
+
+bool depends_on(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols) {
+  for (const auto& s : symbols)
+    if (e.has(s)) return true;
+  return false;
+}
+
+std::optional<double> evaluate(const GiNaC::ex& e, const GiNaC::exmap& point) {
+  try {
+    DigitsGuard digits(30);
+    GiNaC::ex v = GiNaC::evalf(e.subs(point, GiNaC::subs_options::no_pattern));
+    if (!GiNaC::is_a<GiNaC::numeric>(v)) return std::nullopt;
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(v);
+    if (!n.is_real()) {
+      if (GiNaC::abs(n.imag()) > GiNaC::numeric(1, 1000000000)) return std::nullopt;
+      return n.real().to_double();
+    }
+    return n.to_double();
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+void clean_row(std::vector<GiNaC::ex>& row) {
+  GiNaC::exmap repl;
+  std::vector<GiNaC::ex> num(row.size()), den(row.size());
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    GiNaC::ex nd = GiNaC::normal(row[i]).to_rational(repl).numer_denom();
+    num[i] = nd.op(0).expand();
+    den[i] = nd.op(1).expand();
+  }
+  GiNaC::ex l = 1;
+  for (std::size_t i = 0; i < row.size(); ++i)
+    if (!num[i].is_zero()) l = GiNaC::lcm(l, den[i]);
+  GiNaC::ex g = 0;
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    if (num[i].is_zero()) continue;
+    GiNaC::ex q;
+    if (GiNaC::divide(l, den[i], q)) num[i] = (num[i] * q).expand();
+    else num[i] = GiNaC::normal(num[i] * l / den[i]);
+    g = g.is_zero() ? num[i] : GiNaC::gcd(g, num[i]);
+  }
+  if (!g.is_zero() && g != 1) {
+    for (auto& n : num) {
+      GiNaC::ex q;
+      if (!n.is_zero() && GiNaC::divide(n, g, q)) n = q;
+    }
+  }
+  for (const auto& n : num) {
+    if (n.is_zero()) continue;
+    if (sign_is_negative(n))
+      for (auto& m : num) m = (-m).expand();
+    break;
+  }
+  for (std::size_t i = 0; i < row.size(); ++i)
+    row[i] = num[i].subs(repl, GiNaC::subs_options::no_pattern);
+}
+
+unsigned rank(const GiNaC::matrix& m) {
+  GiNaC::matrix n(m.rows(), m.cols());
+  for (unsigned i = 0; i < m.rows(); ++i)
+    for (unsigned j = 0; j < m.cols(); ++j) n(i, j) = GiNaC::normal(m(i, j));
+  return n.rank();
+}
+
+}  // namespace idapbc::expr

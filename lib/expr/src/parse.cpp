@@ -1,0 +1,380 @@
+// Recursive-descent parser for spec expressions (see parse.hpp).
+//
+// Grammar:  sum     := product (('+' | '-') product)*
+//           product := unary (('*' | '/') unary)*
+//           unary   := ('+' | '-') unary | power
+//           power   := primary ('^' unary)?          (right associative)
+//           primary := number | name | name '(' sum (',' sum)* ')' | '(' sum ')'
+#include "idapbc/expr/parse.hpp"
+
+#include <cctype>
+#include <functional>
+
+#include "idapbc/core/errors.hpp"
+#include "idapbc/core/suggest.hpp"
+
+namespace idapbc::expr {
+
+namespace {
+
+enum class Tok { number, name, op, lparen, rparen, comma, end };
+
+struct Token {
+  Tok kind;
+  std::string text;
+  std::size_t pos;
+};
+
+using Builtin = GiNaC::ex (*)(const GiNaC::ex&);
+
+GiNaC::ex b_sin(const GiNaC::ex& x) { return GiNaC::sin(x); }
+GiNaC::ex b_cos(const GiNaC::ex& x) { return GiNaC::cos(x); }
+GiNaC::ex b_tan(const GiNaC::ex& x) { return GiNaC::tan(x); }
+GiNaC::ex b_exp(const GiNaC::ex& x) { return GiNaC::exp(x); }
+GiNaC::ex b_log(const GiNaC::ex& x) { return GiNaC::log(x); }
+GiNaC::ex b_sqrt(const GiNaC::ex& x) { return GiNaC::sqrt(x); }
+GiNaC::ex b_asin(const GiNaC::ex& x) { return GiNaC::asin(x); }
+GiNaC::ex b_acos(const GiNaC::ex& x) { return GiNaC::acos(x); }
+GiNaC::ex b_atan(const GiNaC::ex& x) { return GiNaC::atan(x); }
+GiNaC::ex b_sinh(const GiNaC::ex& x) { return GiNaC::sinh(x); }
+GiNaC::ex b_cosh(const GiNaC::ex& x) { return GiNaC::cosh(x); }
+GiNaC::ex b_tanh(const GiNaC::ex& x) { return GiNaC::tanh(x); }
+GiNaC::ex b_abs(const GiNaC::ex& x) { return GiNaC::abs(x); }
+
+Builtin find_builtin(const std::string& n) {
+  static const std::pair<const char*, Builtin> table[] = {
+      {"sin", b_sin},   {"cos", b_cos},   {"tan", b_tan},   {"exp", b_exp},   {"log", b_log},
+      {"sqrt", b_sqrt}, {"asin", b_asin}, {"acos", b_acos}, {"atan", b_atan}, {"sinh", b_sinh},
+      {"cosh", b_cosh}, {"tanh", b_tanh}, {"abs", b_abs}};
+  for (const auto& [name, f] : table)
+    if (n == name) return f;
+  return nullptr;
+}
+
+class Parser {
+ public:
+  Parser(const std::string& text, const SymbolTable& table, const SourceLocation& where,
+         const ParseLimits& limits)
+      : text_(text), table_(table), where_(where), limits_(limits) {}
+
+  GiNaC::ex run() {
+    if (text_.size() > limits_.max_length)
+      throw errors::expression_too_large(at(0), limits_.max_length);
+    tokenize();
+    if (tokens_[0].kind == Tok::end) throw errors::expr_syntax(at(0), "empty expression");
+    GiNaC::ex e = sum(0);
+    if (peek().kind != Tok::end) unexpected(peek());
+    return e;
+  }
+
+  SourceLocation at(std::size_t pos) const {
+    SourceLocation l = where_;
+    for (std::size_t k = 0; k < pos && k < text_.size(); ++k) {
+      if (text_[k] == '\n') {
+        ++l.line;
+        l.column = 1;
+      } else {
+        ++l.column;
+      }
+    }
+    return l;
+  }
+
+ private:
+  void tokenize() {
+    std::size_t i = 0;
+    const std::size_t n = text_.size();
+    while (i < n) {
+      char c = text_[i];
+      if (std::isspace(static_cast<unsigned char>(c))) {
+        ++i;
+      } else if (std::isdigit(static_cast<unsigned char>(c)) ||
+                 (c == '.' && i + 1 < n && std::isdigit(static_cast<unsigned char>(text_[i + 1])))) {
+        std::size_t s = i;
+        while (i < n && std::isdigit(static_cast<unsigned char>(text_[i]))) ++i;
+        if (i < n && text_[i] == '.') {
+          ++i;
+          while (i < n && std::isdigit(static_cast<unsigned char>(text_[i]))) ++i;
+        }
+        if (i < n && (text_[i] == 'e' || text_[i] == 'E')) {
+          std::size_t k = i + 1;
+          if (k < n && (text_[k] == '+' || text_[k] == '-')) ++k;
+          if (k < n && std::isdigit(static_cast<unsigned char>(text_[k]))) {
+            i = k;
+            while (i < n && std::isdigit(static_cast<unsigned char>(text_[i]))) ++i;
+          }
+        }
+        tokens_.push_back({Tok::number, text_.substr(s, i - s), s});
+      } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+        std::size_t s = i;
+        while (i < n && (std::isalnum(static_cast<unsigned char>(text_[i])) || text_[i] == '_')) ++i;
+        tokens_.push_back({Tok::name, text_.substr(s, i - s), s});
+      } else if (c == '*' && i + 1 < n && text_[i + 1] == '*') {
+        throw errors::expr_syntax(at(i), "'**' is not an operator; write powers with '^'");
+      } else if (c == '+' || c == '-' || c == '*' || c == '/' || c == '^') {
+        tokens_.push_back({Tok::op, std::string(1, c), i++});
+      } else if (c == '(') {
+        tokens_.push_back({Tok::lparen, "(", i++});
+      } else if (c == ')') {
+        tokens_.push_back({Tok::rparen, ")", i++});
+      } else if (c == ',') {
+        tokens_.push_back({Tok::comma, ",", i++});
+      } else {
+        std::string shown = (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
+                                ? "a non-ASCII or control character"
+                                : "'" + std::string(1, c) + "'";
+        throw errors::expr_syntax(at(i), "unexpected character " + shown + " in expression");
+      }
+    }
+    tokens_.push_back({Tok::end, "", n});
+  }
+
+  const Token& peek() const { return tokens_[next_]; }
+  const Token& take() { return tokens_[next_++]; }
+  bool is_op(char c) const { return peek().kind == Tok::op && peek().text[0] == c; }
+
+  [[noreturn]] void unexpected(const Token& t) const {
+    if (t.kind == Tok::end) throw errors::expr_syntax(at(t.pos), "unexpected end of expression");
+    throw errors::expr_syntax(at(t.pos), "unexpected '" + t.text + "'");
+  }
+
+  void enter(int depth, std::size_t pos) const {
+    if (depth > limits_.max_depth) throw errors::expression_too_deep(at(pos), limits_.max_depth);
+  }
+
+  // Runs a GiNaC operation, turning its exceptions into located errors.
+  GiNaC::ex guarded(std::size_t pos, const std::string& what,
+                    const std::function<GiNaC::ex()>& op) const {
+    try {
+      return op();
+    } catch (const GiNaC::pole_error& e) {
+      if (std::string(e.what()).find("division by zero") != std::string::npos)
+        throw errors::division_by_zero(at(pos));
+      throw errors::undefined_value(at(pos), what);
+    } catch (const std::overflow_error&) {
+      throw errors::division_by_zero(at(pos));
+    } catch (const std::domain_error&) {
+      throw errors::undefined_value(at(pos), what);
+    }
+  }
+
+  GiNaC::ex sum(int depth) {
+    enter(depth, peek().pos);
+    GiNaC::ex e = product(depth + 1);
+    while (is_op('+') || is_op('-')) {
+      char op = take().text[0];
+      GiNaC::ex r = product(depth + 1);
+      e = op == '+' ? e + r : e - r;
+    }
+    return e;
+  }
+
+  GiNaC::ex product(int depth) {
+    GiNaC::ex e = unary(depth);
+    while (is_op('*') || is_op('/')) {
+      const Token& t = take();
+      GiNaC::ex r = unary(depth + 1);
+      if (t.text[0] == '*') {
+        e = e * r;
+      } else {
+        if (r.is_zero()) throw errors::division_by_zero(at(t.pos));
+        e = guarded(t.pos, "the quotient", [&] { return e / r; });
+      }
+    }
+    return e;
+  }
+
+  GiNaC::ex unary(int depth) {
+    enter(depth, peek().pos);
+    if (is_op('-')) {
+      take();
+      return -unary(depth + 1);
+    }
+    if (is_op('+')) {
+      take();
+      return unary(depth + 1);
+    }
+    return power(depth + 1);
+  }
+
+  GiNaC::ex power(int depth) {
+    GiNaC::ex base = primary(depth);
+    if (!is_op('^')) return base;
+    const Token& t = take();
+    std::size_t epos = peek().pos;
+    GiNaC::ex expo = unary(depth + 1);
+    check_exponent(expo, epos);
+    if (base.is_zero() && GiNaC::is_a<GiNaC::numeric>(expo) &&
+        !GiNaC::ex_to<GiNaC::numeric>(expo).is_positive())
+      throw errors::division_by_zero(at(t.pos));
+    return guarded(t.pos, "the power", [&] { return GiNaC::pow(base, expo); });
+  }
+
+  void check_exponent(const GiNaC::ex& expo, std::size_t pos) const {
+    if (!GiNaC::is_a<GiNaC::numeric>(expo)) return;
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(expo);
+    const GiNaC::numeric lim(limits_.max_exponent);
+    bool big = !n.is_rational() || GiNaC::abs(n.numer()) > lim || GiNaC::abs(n.denom()) > lim;
+    if (big) {
+      std::ostringstream os;
+      os << n;
+      std::string s = os.str();
+      if (s.size() > 40) s = s.substr(0, 20) + "...";
+      throw errors::exponent_too_large(at(pos), s, limits_.max_exponent);
+    }
+  }
+
+  GiNaC::ex number(const Token& t) const {
+    const std::string& s = t.text;
+    std::size_t epos = s.find_first_of("eE");
+    std::string mant = s.substr(0, epos);
+    long exp10 = 0;
+    if (epos != std::string::npos) {
+      std::string ex = s.substr(epos + 1);
+      if (ex.size() > 6) throw errors::number_too_long(at(t.pos), limits_.max_digits);
+      exp10 = std::stol(ex);
+    }
+    std::string digits;
+    std::size_t dot = mant.find('.');
+    if (dot != std::string::npos) {
+      digits = mant.substr(0, dot) + mant.substr(dot + 1);
+      exp10 -= static_cast<long>(mant.size() - dot - 1);
+    } else {
+      digits = mant;
+    }
+    if (digits.size() > limits_.max_digits ||
+        std::labs(exp10) > static_cast<long>(limits_.max_digits))
+      throw errors::number_too_long(at(t.pos), limits_.max_digits);
+    std::size_t nz = digits.find_first_not_of('0');
+    digits = nz == std::string::npos ? "0" : digits.substr(nz);
+    GiNaC::numeric v(digits.c_str());
+    return v * GiNaC::pow(GiNaC::numeric(10), GiNaC::numeric(exp10));
+  }
+
+  GiNaC::ex primary(int depth) {
+    enter(depth, peek().pos);
+    const Token& t = take();
+    switch (t.kind) {
+      case Tok::number:
+        return number(t);
+      case Tok::lparen: {
+        GiNaC::ex e = sum(depth + 1);
+        if (peek().kind != Tok::rparen) {
+          if (peek().kind == Tok::end)
+            throw errors::expr_syntax(at(t.pos), "unbalanced '(': missing ')'");
+          unexpected(peek());
+        }
+        take();
+        return e;
+      }
+      case Tok::name:
+        return name(t, depth);
+      default:
+        unexpected(t);
+    }
+  }
+
+  std::vector<GiNaC::ex> arguments(int depth) {
+    const Token& open = take();  // '('
+    std::vector<GiNaC::ex> args;
+    if (peek().kind == Tok::rparen) {
+      take();
+      return args;
+    }
+    while (true) {
+      args.push_back(sum(depth + 1));
+      if (peek().kind == Tok::comma) {
+        take();
+        continue;
+      }
+      if (peek().kind == Tok::rparen) {
+        take();
+        return args;
+      }
+      if (peek().kind == Tok::end)
+        throw errors::expr_syntax(at(open.pos), "unbalanced '(': missing ')'");
+      unexpected(peek());
+    }
+  }
+
+  GiNaC::ex name(const Token& t, int depth) {
+    const std::string& n = t.text;
+    bool call = peek().kind == Tok::lparen;
+    if (n == "Pi") {
+      if (call) throw errors::not_a_function(at(t.pos), n);
+      return GiNaC::Pi;
+    }
+    if (Builtin f = find_builtin(n)) {
+      if (!call) throw errors::missing_arguments(at(t.pos), n);
+      auto args = arguments(depth);
+      if (args.size() != 1) throw errors::arity(at(t.pos), n, 1, args.size());
+      return guarded(t.pos, "'" + n + "' at this argument", [&] { return f(args[0]); });
+    }
+    const NameEntry* e = table_.find(n);
+    if (!e) {
+      if (call) throw errors::unknown_function(at(t.pos), n, closest(n, function_names()));
+      throw errors::unknown_symbol(at(t.pos), n, closest(n, table_.names()));
+    }
+    if (e->kind == NameKind::function) {
+      if (!call) throw errors::missing_arguments(at(t.pos), n);
+      auto args = arguments(depth);
+      if (args.size() != e->arity) throw errors::arity(at(t.pos), n, e->arity, args.size());
+      return GiNaC::function(e->serial, GiNaC::exvector(args.begin(), args.end()));
+    }
+    if (call) throw errors::not_a_function(at(t.pos), n);
+    return e->value;
+  }
+
+  std::vector<std::string> function_names() const {
+    std::vector<std::string> out = {"sin",  "cos",  "tan",  "exp",  "log",  "sqrt", "asin",
+                                    "acos", "atan", "sinh", "cosh", "tanh", "abs"};
+    for (const auto& [n, e] : table_.entries())
+      if (e.kind == NameKind::function) out.push_back(n);
+    return out;
+  }
+
+  const std::string& text_;
+  const SymbolTable& table_;
+  SourceLocation where_;
+  ParseLimits limits_;
+  std::vector<Token> tokens_;
+  std::size_t next_ = 0;
+};
+
+// Counts tree nodes up to `cap`; reports oversize exponents.
+struct LimitWalker {
+  const ParseLimits& limits;
+  const SourceLocation& where;
+  std::size_t count = 0;
+
+  void walk(const GiNaC::ex& e) {
+    if (++count > limits.max_nodes) throw errors::expression_too_large(where, limits.max_nodes);
+    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1))) {
+      const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+      const GiNaC::numeric lim(limits.max_exponent);
+      if (!n.is_rational() || GiNaC::abs(n.numer()) > lim || GiNaC::abs(n.denom()) > lim) {
+        std::ostringstream os;
+        os << n;
+        throw errors::exponent_too_large(where, os.str().substr(0, 40), limits.max_exponent);
+      }
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) walk(e.op(i));
+  }
+};
+
+}  // namespace
+
+GiNaC::ex parse(const std::string& text, const SymbolTable& table, const SourceLocation& where,
+                const ParseLimits& limits) {
+  Parser p(text, table, where, limits);
+  GiNaC::ex e = p.run();
+  check_limits(e, where, limits);
+  return e;
+}
+
+void check_limits(const GiNaC::ex& e, const SourceLocation& where, const ParseLimits& limits) {
+  LimitWalker w{limits, where};
+  w.walk(e);
+}
+
+}  // namespace idapbc::expr

@@ -1,0 +1,42 @@
+// The matching stage: a checked model -> the first-order PDEs to solve.
+//
+// PCH (the paper's eq. 3):  g_perp (J_d - R_d) grad H_a = g_perp ((J - R) - (J_d - R_d)) grad H.
+// Mechanical, potential energy (eq. 5a):  G_perp M_d M^-1 grad V_d = G_perp grad V.
+// pde: the equations as given.
+// g_perp is a full-rank left annihilator computed symbolically; each row is
+// cleared of denominators and common factors.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "idapbc/model/model.hpp"
+
+namespace idapbc::matching {
+
+// sum_i coefficients[i] * d(unknown)/d(variables[i]) = rhs
+struct Pde {
+  GiNaC::symbol unknown;
+  std::vector<GiNaC::symbol> variables;
+  std::vector<GiNaC::ex> coefficients;
+  GiNaC::ex rhs;
+  std::string origin;  // which row it comes from, for people
+};
+
+struct Matching {
+  model::Model model;
+  GiNaC::symbol unknown;      // H_a, V_d, or the pde's unknown
+  GiNaC::matrix annihilator;  // g_perp or G_perp (0 rows for kind pde)
+  std::vector<Pde> pdes;
+};
+
+// Rows spanning the left null space of `g` (v g = 0), each cleared of
+// denominators and common factors. Gauss-Jordan elimination over the field
+// of rational functions of the entries.
+GiNaC::matrix left_annihilator(const GiNaC::matrix& g);
+
+Matching derive_matching(const model::Model& model);
+
+}  // namespace idapbc::matching

@@ -1,0 +1,18 @@
+// The pipeline as a straight list of calls; each stage is a pure function
+// of the previous stage's result.
+#include "idapbc/pipeline/pipeline.hpp"
+
+namespace idapbc::pipeline {
+
+pfaffian::Pfaffian run_pdes(const spec::SourceText& source) {
+  // 1. Read the spec: structure, names, expressions with their locations.
+  spec::Spec s = spec::read_spec(source);
+  // 2. Check it into a model: shapes, skew/symmetric, PSD, ranks.
+  model::Model m = model::build_model(s);
+  // 3. Derive the matching PDEs (g_perp computed symbolically).
+  matching::Matching pdes = matching::derive_matching(m);
+  // 4. Write each PDE as its characteristic (Pfaffian) system.
+  return pfaffian::derive_pfaffian(pdes);
+}
+
+}  // namespace idapbc::pipeline

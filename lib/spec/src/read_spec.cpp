@@ -1,0 +1,507 @@
+// The spec reader: YAML and JSON (both through yaml-cpp, so both give
+// positions), strict about structure: every key known, no duplicates,
+// every identifier declared, every expression parsed at its location.
+#include <yaml-cpp/yaml.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "idapbc/core/errors.hpp"
+#include "idapbc/core/suggest.hpp"
+#include "idapbc/expr/parse.hpp"
+#include "idapbc/spec/spec.hpp"
+
+namespace idapbc::spec {
+
+std::string describe(Kind kind) {
+  switch (kind) {
+    case Kind::pch: return "port-Hamiltonian";
+    case Kind::mechanical: return "mechanical";
+    case Kind::pde: return "pde";
+  }
+  return "";
+}
+
+std::string id(Kind kind) {
+  switch (kind) {
+    case Kind::pch: return "pch";
+    case Kind::mechanical: return "mechanical";
+    case Kind::pde: return "pde";
+  }
+  return "";
+}
+
+GiNaC::matrix Matrix::to_ginac() const {
+  GiNaC::matrix m(static_cast<unsigned>(nrows()), static_cast<unsigned>(ncols()));
+  for (std::size_t i = 0; i < nrows(); ++i)
+    for (std::size_t j = 0; j < rows[i].size() && j < ncols(); ++j)
+      m(static_cast<unsigned>(i), static_cast<unsigned>(j)) = rows[i][j].value;
+  return m;
+}
+
+namespace {
+
+constexpr int kMaxNesting = 64;
+
+using Keys = std::vector<std::string>;
+
+const Keys kTopKeys = {"name", "title", "source", "parameters", "assume", "let", "unknowns",
+                       "states", "H", "J", "R", "g", "design", "mechanical", "pde", "expect"};
+const Keys kMechanicalKeys = {"q", "p", "M", "V", "G"};
+const Keys kPdeKeys = {"variables", "unknown", "equations"};
+const Keys kEquationKeys = {"coefficients", "rhs"};
+const Keys kDesignKeys = {"J_d", "R_d", "M_d", "Md_Minv", "equilibrium", "Phi", "Kv"};
+const Keys kAssumeKeys = {"positive", "nonzero"};
+const Keys kExpectKeys = {"status", "invariants"};
+
+std::string type_name(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "null";
+    case YAML::NodeType::Scalar: return "a scalar";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    default: return "undefined";
+  }
+}
+
+// Rejects documents nested too deeply before yaml-cpp recurses into them.
+void check_nesting(const SourceText& src) {
+  int depth = 0, line = 1, col = 1;
+  char quote = 0;
+  bool comment = false;
+  for (char c : src.text) {
+    if (c == '\n') {
+      ++line;
+      col = 1;
+      comment = false;
+      if (quote == '\'') quote = 0;  // single-quoted flow scalars rarely span lines
+      continue;
+    }
+    if (!comment && !quote) {
+      if (c == '#') comment = true;
+      else if (c == '"' || c == '\'') quote = c;
+      else if (c == '[' || c == '{') {
+        if (++depth > kMaxNesting)
+          throw errors::nesting_too_deep({src.file, line, col, ""}, kMaxNesting);
+      } else if (c == ']' || c == '}') {
+        --depth;
+      }
+    } else if (quote && c == quote) {
+      quote = 0;
+    }
+    ++col;
+  }
+}
+
+struct Entry {
+  std::string key;
+  YAML::Node key_node;
+  YAML::Node value;
+  std::string path;
+};
+
+class Reader {
+ public:
+  Reader(const SourceText& src, Spec& spec) : src_(src), spec_(spec) {}
+
+  SourceLocation loc(const YAML::Node& n, const std::string& path) const {
+    YAML::Mark m = n.Mark();
+    if (m.is_null()) return {src_.file, 1, 1, path.empty() ? "/" : path};
+    return {src_.file, m.line + 1, m.column + 1, path.empty() ? "/" : path};
+  }
+
+  // Where the text of a scalar starts (after an opening quote).
+  SourceLocation text_loc(const YAML::Node& n, const std::string& path) const {
+    SourceLocation l = loc(n, path);
+    if (n.Tag() == "!") ++l.column;
+    return l;
+  }
+
+  // The entries of a map in document order; rejects duplicates and keys not in `allowed`.
+  std::vector<Entry> entries(const YAML::Node& n, const std::string& path, const std::string& what,
+                             const Keys* allowed) {
+    if (!n.IsMap()) throw errors::wrong_type(loc(n, path), what, "a map", type_name(n));
+    std::vector<Entry> out;
+    std::map<std::string, int> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const YAML::Node k = it->first;
+      std::string sub = path + "/";
+      if (!k.IsScalar()) throw errors::wrong_type(loc(k, path), what + " key", "a name", type_name(k));
+      std::string key = k.Scalar();
+      sub += key;
+      if (auto s = seen.find(key); s != seen.end())
+        throw errors::duplicate_key(loc(k, sub), key, s->second);
+      seen[key] = k.Mark().line + 1;
+      if (allowed && std::find(allowed->begin(), allowed->end(), key) == allowed->end())
+        throw errors::unknown_key(loc(k, sub), key, closest(key, *allowed));
+      out.push_back({key, k, it->second, sub});
+    }
+    return out;
+  }
+
+  std::string scalar(const YAML::Node& n, const std::string& path, const std::string& what) {
+    if (!n.IsScalar()) throw errors::wrong_type(loc(n, path), what, "a string", type_name(n));
+    return n.Scalar();
+  }
+
+  std::vector<std::pair<std::string, SourceLocation>> names(const YAML::Node& n,
+                                                            const std::string& path,
+                                                            const std::string& what) {
+    if (!n.IsSequence())
+      throw errors::wrong_type(loc(n, path), what, "a list of names", type_name(n));
+    std::vector<std::pair<std::string, SourceLocation>> out;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      std::string p = fmt::format("{}/{}", path, i);
+      const YAML::Node e = n[i];
+      if (!e.IsScalar()) throw errors::wrong_type(loc(e, p), what, "a list of names", "a list containing " + type_name(e));
+      out.emplace_back(e.Scalar(), loc(e, p));
+    }
+    return out;
+  }
+
+  std::vector<GiNaC::symbol> declare_all(const YAML::Node& n, const std::string& path,
+                                         const std::string& what, expr::NameKind kind) {
+    std::vector<GiNaC::symbol> out;
+    for (const auto& [name, where] : names(n, path, what))
+      out.push_back(spec_.symbols.declare_symbol(name, kind, where));
+    if (out.empty()) throw errors::bad_value(loc(n, path), fmt::format("'{}' must not be empty", what));
+    return out;
+  }
+
+  Expr expression(const YAML::Node& n, const std::string& path, const std::string& what) {
+    if (!n.IsScalar())
+      throw errors::wrong_type(loc(n, path), what, "an expression", type_name(n));
+    SourceLocation where = text_loc(n, path);
+    return {expr::parse(n.Scalar(), spec_.symbols, where), loc(n, path)};
+  }
+
+  Matrix matrix(const YAML::Node& n, const std::string& path, const std::string& what,
+                bool column_ok = false) {
+    Matrix m;
+    m.name = what;
+    m.where = loc(n, path);
+    if (!n.IsSequence())
+      throw errors::wrong_type(m.where, what, "a matrix (a list of rows)", type_name(n));
+    bool flat = n.size() > 0 && n[0].IsScalar();
+    if (flat && !column_ok)
+      throw errors::wrong_type(m.where, what, "a matrix (a list of rows)", "a flat list");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      std::string p = fmt::format("{}/{}", path, i);
+      const YAML::Node row = n[i];
+      std::vector<Expr> r;
+      if (flat) {
+        if (!row.IsScalar())
+          throw errors::wrong_type(loc(row, p), what, "a column (a list of entries)", type_name(row));
+        r.push_back(expression(row, p, what));
+      } else {
+        if (!row.IsSequence())
+          throw errors::wrong_type(loc(row, p), what, "a matrix (a list of rows)",
+                                   "a list containing " + type_name(row));
+        for (std::size_t j = 0; j < row.size(); ++j)
+          r.push_back(expression(row[j], fmt::format("{}/{}", p, j), what));
+      }
+      if (!m.rows.empty() && r.size() != m.rows[0].size())
+        throw errors::matrix_shape(loc(row, p),
+                                   fmt::format("row {} of '{}' has {} entries, but row 1 has {}",
+                                               i + 1, what, r.size(), m.rows[0].size()));
+      m.rows.push_back(std::move(r));
+    }
+    if (m.rows.empty() || m.ncols() == 0)
+      throw errors::matrix_shape(m.where, fmt::format("'{}' is empty", what));
+    return m;
+  }
+
+  void read(const YAML::Node& root) {
+    spec_.where = loc(root, "");
+    if (root.IsNull() || !root.IsDefined()) throw errors::empty_spec({src_.file, 1, 1, ""});
+    if (!root.IsMap()) throw errors::wrong_type(loc(root, ""), "the spec", "a map", type_name(root));
+    std::map<std::string, Entry> top;
+    for (auto& e : entries(root, "", "the spec", &kTopKeys)) top.emplace(e.key, e);
+    auto has = [&](const char* k) { return top.count(k) > 0; };
+
+    if (!has("name")) throw errors::missing_key(loc(root, ""), "name");
+    spec_.name = scalar(top.at("name").value, "/name", "name");
+    if (spec_.name.empty() || spec_.name.find_first_of("/\\ \t\n") != std::string::npos)
+      throw errors::bad_value(loc(top.at("name").value, "/name"),
+                              "'name' must be a short id without spaces or slashes");
+    if (has("title")) spec_.title = scalar(top.at("title").value, "/title", "title");
+    if (has("source")) spec_.source = scalar(top.at("source").value, "/source", "source");
+
+    // The problem kind.
+    const Entry* kind_entry = nullptr;
+    for (const char* k : {"states", "mechanical", "pde"}) {
+      if (!has(k)) continue;
+      const Entry& e = top.at(k);
+      if (kind_entry) throw errors::conflicting_kind(loc(e.key_node, e.path), kind_entry->key, k);
+      kind_entry = &e;
+    }
+    if (!kind_entry) throw errors::missing_kind(loc(root, ""));
+    spec_.kind = kind_entry->key == "states" ? Kind::pch
+                 : kind_entry->key == "mechanical" ? Kind::mechanical
+                                                   : Kind::pde;
+    if (spec_.kind != Kind::pch)
+      for (const char* k : {"H", "J", "R", "g"})
+        if (has(k))
+          throw errors::key_not_allowed(loc(top.at(k).key_node, top.at(k).path), k,
+                                        describe(spec_.kind));
+
+    if (has("parameters")) read_parameters(top.at("parameters"));
+
+    // Independent variables come before everything that may use them.
+    std::map<std::string, Entry> mech, pde;
+    if (spec_.kind == Kind::pch) {
+      spec_.states = declare_all(top.at("states").value, "/states", "states", expr::NameKind::state);
+    } else if (spec_.kind == Kind::mechanical) {
+      const Entry& m = top.at("mechanical");
+      for (auto& e : entries(m.value, m.path, "mechanical", &kMechanicalKeys)) mech.emplace(e.key, e);
+      if (!mech.count("q")) throw errors::missing_key(loc(m.value, m.path), "q");
+      spec_.q = declare_all(mech.at("q").value, mech.at("q").path, "q", expr::NameKind::state);
+      if (mech.count("p")) {
+        const Entry& p = mech.at("p");
+        spec_.p = declare_all(p.value, p.path, "p", expr::NameKind::momentum);
+        if (spec_.p.size() != spec_.q.size())
+          throw errors::matrix_shape(loc(p.value, p.path),
+                                     fmt::format("'p' must name {} momenta, one per coordinate, not {}",
+                                                 spec_.q.size(), spec_.p.size()));
+      } else {
+        for (std::size_t i = 0; i < spec_.q.size(); ++i)
+          spec_.p.push_back(spec_.symbols.declare_symbol(fmt::format("p{}", i + 1),
+                                                         expr::NameKind::momentum, loc(m.key_node, m.path)));
+      }
+    } else {
+      const Entry& d = top.at("pde");
+      for (auto& e : entries(d.value, d.path, "pde", &kPdeKeys)) pde.emplace(e.key, e);
+      if (!pde.count("variables")) throw errors::missing_key(loc(d.value, d.path), "variables");
+      spec_.variables = declare_all(pde.at("variables").value, pde.at("variables").path,
+                                    "variables", expr::NameKind::variable);
+      std::string u = "u";
+      SourceLocation uloc = loc(d.key_node, d.path);
+      if (pde.count("unknown")) {
+        u = scalar(pde.at("unknown").value, pde.at("unknown").path, "unknown");
+        uloc = loc(pde.at("unknown").value, pde.at("unknown").path);
+      }
+      spec_.unknown = spec_.symbols.declare_symbol(u, expr::NameKind::unknown, uloc);
+    }
+
+    if (has("unknowns")) read_unknowns(top.at("unknowns"));
+    if (has("assume")) read_assume(top.at("assume"));
+    if (has("let")) read_lets(top.at("let"));
+
+    if (spec_.kind == Kind::pch) {
+      if (!has("H")) throw errors::missing_key(loc(root, ""), "H");
+      if (!has("J")) throw errors::missing_key(loc(root, ""), "J");
+      if (!has("g")) throw errors::missing_key(loc(root, ""), "g");
+      spec_.H = expression(top.at("H").value, "/H", "H");
+      spec_.J = matrix(top.at("J").value, "/J", "J");
+      if (has("R")) {
+        spec_.R = matrix(top.at("R").value, "/R", "R");
+      } else {  // no dissipation
+        spec_.R.name = "R";
+        spec_.R.where = spec_.where;
+        spec_.R.rows.assign(spec_.states.size(),
+                            std::vector<Expr>(spec_.states.size(), Expr{0, spec_.where}));
+      }
+      spec_.g = matrix(top.at("g").value, "/g", "g", true);
+    } else if (spec_.kind == Kind::mechanical) {
+      const Entry& m = top.at("mechanical");
+      for (const char* k : {"M", "V", "G"})
+        if (!mech.count(k)) throw errors::missing_key(loc(m.value, m.path), k);
+      spec_.M = matrix(mech.at("M").value, mech.at("M").path, "M");
+      spec_.V = expression(mech.at("V").value, mech.at("V").path, "V");
+      spec_.G = matrix(mech.at("G").value, mech.at("G").path, "G", true);
+    } else {
+      const Entry& d = top.at("pde");
+      if (!pde.count("equations")) throw errors::missing_key(loc(d.value, d.path), "equations");
+      read_equations(pde.at("equations"));
+    }
+
+    if (has("design")) read_design(top.at("design"));
+    if (has("expect")) read_expect(top.at("expect"));
+  }
+
+  void read_parameters(const Entry& e) {
+    expr::SymbolTable constants;  // values may use numbers, Pi and functions only
+    for (auto& p : entries(e.value, e.path, "parameters", nullptr)) {
+      Parameter par;
+      par.name = p.key;
+      par.where = loc(p.key_node, p.path);
+      par.symbol = spec_.symbols.declare_symbol(p.key, expr::NameKind::parameter, par.where);
+      if (!p.value.IsNull()) {
+        if (!p.value.IsScalar()) throw errors::parameter_not_numeric(loc(p.value, p.path), p.key);
+        GiNaC::ex v;
+        try {
+          v = expr::parse(p.value.Scalar(), constants, text_loc(p.value, p.path));
+        } catch (const UserError& err) {
+          if (err.id() == "unknown_symbol" || err.id() == "expression_syntax" ||
+              err.id() == "unknown_function" || err.id() == "missing_arguments")
+            throw errors::parameter_not_numeric(loc(p.value, p.path), p.key);
+          throw;
+        }
+        GiNaC::ex f = GiNaC::evalf(v);
+        if (!GiNaC::is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real())
+          throw errors::parameter_not_numeric(loc(p.value, p.path), p.key);
+        par.value = GiNaC::ex_to<GiNaC::numeric>(GiNaC::is_a<GiNaC::numeric>(v) ? v : f);
+      }
+      spec_.parameters.push_back(std::move(par));
+    }
+  }
+
+  void read_unknowns(const Entry& e) {
+    for (auto& u : entries(e.value, e.path, "unknowns", nullptr)) {
+      UnknownFunction f;
+      f.name = u.key;
+      f.where = loc(u.key_node, u.path);
+      for (const auto& [arg, where] : names(u.value, u.path, "the arguments of '" + u.key + "'")) {
+        const expr::NameEntry* a = spec_.symbols.find(arg);
+        if (!a || (a->kind != expr::NameKind::state && a->kind != expr::NameKind::variable &&
+                   a->kind != expr::NameKind::momentum))
+          throw errors::unknown_symbol(where, arg, closest(arg, spec_.symbols.names()));
+        f.arguments.push_back(GiNaC::ex_to<GiNaC::symbol>(a->value));
+      }
+      spec_.symbols.declare_function(u.key, static_cast<unsigned>(f.arguments.size()), f.where);
+      spec_.unknowns.push_back(std::move(f));
+    }
+  }
+
+  void read_assume(const Entry& e) {
+    for (auto& a : entries(e.value, e.path, "assume", &kAssumeKeys)) {
+      auto& out = a.key == "positive" ? spec_.positive : spec_.nonzero;
+      for (const auto& [n, where] : names(a.value, a.path, a.key)) {
+        const expr::NameEntry* s = spec_.symbols.find(n);
+        if (!s || !GiNaC::is_a<GiNaC::symbol>(s->value))
+          throw errors::unknown_symbol(where, n, closest(n, spec_.symbols.names()));
+        out.push_back(GiNaC::ex_to<GiNaC::symbol>(s->value));
+      }
+    }
+  }
+
+  void read_lets(const Entry& e) {
+    for (auto& l : entries(e.value, e.path, "let", nullptr)) {
+      Expr v = expression(l.value, l.path, l.key);
+      spec_.symbols.declare_let(l.key, v.value, loc(l.key_node, l.path));
+      spec_.lets.emplace_back(l.key, v);
+    }
+  }
+
+  void read_equations(const Entry& e) {
+    spec_.equations_where = loc(e.value, e.path);
+    if (!e.value.IsSequence() || e.value.size() == 0)
+      throw errors::wrong_type(loc(e.value, e.path), "equations", "a non-empty list of equations",
+                               type_name(e.value));
+    for (std::size_t i = 0; i < e.value.size(); ++i) {
+      std::string p = fmt::format("{}/{}", e.path, i);
+      Equation eq;
+      eq.where = loc(e.value[i], p);
+      std::map<std::string, Entry> keys;
+      for (auto& k : entries(e.value[i], p, "an equation", &kEquationKeys)) keys.emplace(k.key, k);
+      if (!keys.count("coefficients")) throw errors::missing_key(eq.where, "coefficients");
+      if (!keys.count("rhs")) throw errors::missing_key(eq.where, "rhs");
+      const Entry& c = keys.at("coefficients");
+      if (!c.value.IsSequence())
+        throw errors::wrong_type(loc(c.value, c.path), "coefficients", "a list of expressions",
+                                 type_name(c.value));
+      for (std::size_t j = 0; j < c.value.size(); ++j)
+        eq.coefficients.push_back(expression(c.value[j], fmt::format("{}/{}", c.path, j), "coefficient"));
+      eq.rhs = expression(keys.at("rhs").value, keys.at("rhs").path, "rhs");
+      spec_.equations.push_back(std::move(eq));
+    }
+  }
+
+  void read_design(const Entry& e) {
+    for (auto& d : entries(e.value, e.path, "design", &kDesignKeys)) {
+      bool pch_only = d.key == "J_d" || d.key == "R_d";
+      bool mech_only = d.key == "M_d" || d.key == "Md_Minv" || d.key == "Kv";
+      if ((pch_only && spec_.kind != Kind::pch) || (mech_only && spec_.kind != Kind::mechanical) ||
+          (spec_.kind == Kind::pde && d.key != "Phi"))
+        throw errors::key_not_allowed(loc(d.key_node, d.path), d.key, describe(spec_.kind));
+      if (d.key == "J_d") spec_.J_d = matrix(d.value, d.path, "J_d");
+      else if (d.key == "R_d") spec_.R_d = matrix(d.value, d.path, "R_d");
+      else if (d.key == "M_d") spec_.M_d = matrix(d.value, d.path, "M_d");
+      else if (d.key == "Md_Minv") spec_.Md_Minv = matrix(d.value, d.path, "Md_Minv");
+      else if (d.key == "Kv") {
+        if (d.value.IsScalar()) {
+          Matrix k;
+          k.name = "Kv";
+          k.where = loc(d.value, d.path);
+          k.rows = {{expression(d.value, d.path, "Kv")}};
+          spec_.Kv = k;
+        } else {
+          spec_.Kv = matrix(d.value, d.path, "Kv");
+        }
+      } else if (d.key == "Phi") {
+        spec_.Phi = Text{scalar(d.value, d.path, "Phi"), text_loc(d.value, d.path)};
+      } else if (d.key == "equilibrium") {
+        read_equilibrium(d);
+      }
+    }
+    if (spec_.M_d && spec_.Md_Minv)
+      throw errors::conflicting_kind(spec_.Md_Minv->where, "M_d", "Md_Minv");
+  }
+
+  void read_equilibrium(const Entry& d) {
+    spec_.equilibrium_where = loc(d.value, d.path);
+    const auto& coords = spec_.kind == Kind::pch ? spec_.states : spec_.q;
+    std::set<std::string> given;
+    for (auto& a : entries(d.value, d.path, "equilibrium", nullptr)) {
+      const expr::NameEntry* s = spec_.symbols.find(a.key);
+      bool ok = s && GiNaC::is_a<GiNaC::symbol>(s->value) &&
+                std::find(coords.begin(), coords.end(), s->value) != coords.end();
+      if (!ok) {
+        std::vector<std::string> cand;
+        for (const auto& c : coords) cand.push_back(c.get_name());
+        throw errors::unknown_key(loc(a.key_node, a.path), a.key, closest(a.key, cand));
+      }
+      Expr v = expression(a.value, a.path, a.key);
+      for (const auto& c : coords)
+        if (v.value.has(c))
+          throw errors::state_dependent(v.where, fmt::format("the equilibrium value of '{}' must not depend on the states", a.key));
+      given.insert(a.key);
+      spec_.equilibrium.push_back({GiNaC::ex_to<GiNaC::symbol>(s->value), v});
+    }
+    for (const auto& c : coords)
+      if (!given.count(c.get_name())) throw errors::missing_key(spec_.equilibrium_where, c.get_name());
+  }
+
+  void read_expect(const Entry& e) {
+    for (auto& x : entries(e.value, e.path, "expect", &kExpectKeys)) {
+      if (x.key == "status") {
+        spec_.expect.status = scalar(x.value, x.path, "status");
+      } else {
+        try {
+          spec_.expect.invariants = x.value.as<int>();
+        } catch (const YAML::Exception&) {
+          throw errors::wrong_type(loc(x.value, x.path), "invariants", "an integer", type_name(x.value));
+        }
+      }
+    }
+  }
+
+ private:
+  const SourceText& src_;
+  Spec& spec_;
+};
+
+}  // namespace
+
+Spec read_spec(const SourceText& src) {
+  Spec spec;
+  spec.file = src.file;
+  bool blank = src.text.find_first_not_of(" \t\r\n") == std::string::npos;
+  if (blank) throw errors::empty_spec({src.file, 1, 1, ""});
+  if (src.text.find('\0') != std::string::npos)
+    throw errors::syntax({src.file, 1, 1, ""}, "the file contains NUL bytes (is it binary?)");
+  check_nesting(src);
+  YAML::Node root;
+  try {
+    root = YAML::Load(src.text);
+  } catch (const YAML::Exception& e) {
+    throw errors::syntax({src.file, e.mark.line + 1, e.mark.column + 1, ""}, e.msg);
+  }
+  Reader(src, spec).read(root);
+  return spec;
+}
+
+}  // namespace idapbc::spec
