@@ -18,6 +18,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 CHECK = os.path.join(HERE, "check_pdes.py")
 FAKE = os.path.join(HERE, "fake_idapbc.py")
+BINARY = os.path.join(ROOT, "build", "apps", "idapbc", "idapbc")
 SPECS = sorted(glob.glob(os.path.join(ROOT, "specs", "*.yaml")))
 
 
@@ -50,6 +51,12 @@ class CheckPdes(unittest.TestCase):
                     rc, out = run(["--idapbc", FAKE, spec], perturb=mode)
                     self.assertEqual(rc, 1, f"perturbation {mode} not caught:\n{out}")
                     self.assertIn("MISMATCH", out)
+
+    @unittest.skipUnless(os.access(os.environ.get("IDAPBC", BINARY), os.X_OK),
+                         "idapbc binary not built (set IDAPBC=path)")
+    def test_real_binary(self):
+        rc, out = run(["--idapbc", os.environ.get("IDAPBC", BINARY)] + SPECS)
+        self.assertEqual(rc, 0, out)
 
     def test_own_json_roundtrip_and_subst(self):
         spec = os.path.join(ROOT, "specs", "cable_spatial.yaml")

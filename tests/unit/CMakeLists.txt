@@ -1,3 +1,13 @@
-add_executable(unit_tests placeholder.cpp)
+# Unit tests, one folder per module, one executable (several small TUs).
+add_executable(unit_tests
+  core/test_suggest.cpp core/test_error.cpp
+  expr/test_parse.cpp expr/test_algebra.cpp
+  spec/test_read_spec.cpp
+  model/test_model.cpp
+  matching/test_matching.cpp
+  pfaffian/test_pfaffian.cpp
+  emit/test_emit.cpp)
+target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unit_tests PRIVATE idapbc::pipeline GTest::gtest_main idapbc_warnings)
-add_test(NAME unit COMMAND unit_tests)
+include(GoogleTest)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

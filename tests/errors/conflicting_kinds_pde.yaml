@@ -1,0 +1,10 @@
+name: m
+parameters: {a: 2.0}
+mechanical:
+  q: [q1, q2]
+  M: [[a, 0], [0, 1]]
+  V: "cos(q1) + q2^2"
+  G: [[1], [0]]
+pde:
+  variables: [z]
+  equations: []

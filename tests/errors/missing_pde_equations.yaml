@@ -1,0 +1,3 @@
+name: p
+pde:
+  variables: [x, y]

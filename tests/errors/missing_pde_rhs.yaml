@@ -1,0 +1,5 @@
+name: p
+pde:
+  variables: [x, y]
+  equations:
+    - coefficients: ["y", "-x"]

@@ -1,0 +1,5 @@
+name: p
+pde:
+  equations:
+    - coefficients: ["y", "-x"]
+      rhs: "0"

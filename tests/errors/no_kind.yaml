@@ -1,0 +1,3 @@
+name: t
+parameters: {a: 1}
+H: "a"

@@ -1,0 +1,7 @@
+name: t
+states: [x1, x2]
+parameters: {a: hello}
+H: "x1^2/2 + x2^2/2"
+J: [[0, 1], [-1, 0]]
+R: [[0, 0], [0, a]]
+g: [[0], [1]]

@@ -1,0 +1,4 @@
+name: p
+pde:
+  variables: [x, y]
+  equations: []

@@ -1,0 +1,7 @@
+name: t
+states: [x1, x2]
+parameters: {a: 1.0}
+H: "frobnicate(x1)"
+J: [[0, 1], [-1, 0]]
+R: [[0, 0], [0, a]]
+g: [[0], [1]]
