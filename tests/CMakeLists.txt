@@ -2,3 +2,35 @@
 # error-case tests pinning exact diagnostics, CLI tests on the built binary.
 find_package(GTest REQUIRED)
 add_subdirectory(unit)
+
+# The Python checks use Debian's interpreter, whose SymPy and PyYAML
+# scripts/setup installs.
+if(EXISTS /usr/bin/python3)
+  set(IDAPBC_PYTHON /usr/bin/python3)
+else()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(IDAPBC_PYTHON ${Python3_EXECUTABLE})
+endif()
+set(BIN $<TARGET_FILE:idapbc>)
+set(SRC ${PROJECT_SOURCE_DIR})
+
+# Golden: every shipped spec and every unseen system against an independent
+# SymPy derivation.
+file(GLOB shipped_specs ${SRC}/specs/*.yaml)
+file(GLOB unseen_specs ${SRC}/tests/golden/unseen/*.yaml)
+foreach(spec IN LISTS shipped_specs unseen_specs)
+  get_filename_component(stem ${spec} NAME_WE)
+  add_test(NAME golden.${stem}
+           COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_pdes.py --idapbc ${BIN} ${spec})
+endforeach()
+add_test(NAME golden.checker_can_fail
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/test_check_pdes.py)
+add_test(NAME golden.paper_errata
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/crosscheck_paper.py)
+
+add_test(NAME cli COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/cli/test_cli.py --idapbc ${BIN}
+                          --specs ${SRC}/specs)
+if(EXISTS ${SRC}/tests/errors/run_errors.py)
+  add_test(NAME errors COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/errors/run_errors.py --idapbc ${BIN}
+                               --dir ${SRC}/tests/errors)
+endif()

@@ -60,7 +60,10 @@ UserError nesting_too_deep(const Loc& l, int limit) {
 }
 UserError wrong_type(const Loc& l, std::string_view key, std::string_view expected,
                      std::string_view got) {
-  return {"wrong_type", l, fmt::format("'{}' must be {}, not {}", key, expected, got)};
+  // A key name is quoted; a description ("the spec", "an equation") is not.
+  bool name = key.find(' ') == std::string_view::npos;
+  std::string what = name ? fmt::format("'{}'", key) : std::string(key);
+  return {"wrong_type", l, fmt::format("{} must be {}, not {}", what, expected, got)};
 }
 UserError missing_key(const Loc& l, std::string_view key) {
   return {"missing_key", l, fmt::format("missing required key '{}'", key)};
@@ -71,6 +74,11 @@ UserError unknown_key(const Loc& l, std::string_view key, std::string_view sugge
 UserError duplicate_key(const Loc& l, std::string_view key, int first_line) {
   return {"duplicate_key", l,
           fmt::format("duplicate key '{}' (first given on line {})", key, first_line)};
+}
+UserError not_a_state(const Loc& l, std::string_view name, std::string_view is_what) {
+  return {"unknown_key", l,
+          fmt::format("'{}' is {}, not a state; the equilibrium gives a value for each state", name,
+                      is_what)};
 }
 UserError key_not_allowed(const Loc& l, std::string_view key, std::string_view kind) {
   return {"key_not_allowed", l, fmt::format("key '{}' does not apply to a {} spec", key, kind)};
@@ -84,6 +92,10 @@ UserError conflicting_kind(const Loc& l, std::string_view first, std::string_vie
           fmt::format("'{}' and '{}' give two problems; a spec has exactly one", first, second)};
 }
 UserError bad_value(const Loc& l, std::string_view what) { return {"bad_value", l, std::string(what)}; }
+UserError conflicting_design(const Loc& l, std::string_view first, std::string_view second) {
+  return {"conflicting_kind", l,
+          fmt::format("'{}' and '{}' both state the design; give only one", first, second)};
+}
 UserError bad_name(const Loc& l, std::string_view name) {
   return {"bad_name", l,
           fmt::format("'{}' is not a valid name (letters, digits and '_', starting with a letter)",
@@ -140,6 +152,10 @@ UserError expression_too_large(const Loc& l, std::size_t limit) {
   return {"expression_too_large", l,
           fmt::format("the expression has more than {} terms and factors", limit)};
 }
+UserError expression_too_long(const Loc& l, std::size_t limit) {
+  return {"expression_too_large", l,
+          fmt::format("the expression is longer than {} characters", limit)};
+}
 UserError number_too_long(const Loc& l, std::size_t limit) {
   return {"number_too_long", l, fmt::format("a number has more than {} digits", limit)};
 }
@@ -151,10 +167,11 @@ UserError not_skew(const Loc& l, std::string_view m, int i, int j, std::string_v
           fmt::format("'{}' must be skew-symmetric, but {}[{},{}] + {}[{},{}] = {}", m, m, i, j,
                       m, j, i, sum)};
 }
-UserError not_symmetric(const Loc& l, std::string_view m, int i, int j, std::string_view diff) {
+UserError not_symmetric(const Loc& l, std::string_view m, int i, int j, std::string_view diff,
+                        std::string_view shown) {
   return {"not_symmetric", l,
-          fmt::format("'{}' must be symmetric, but {}[{},{}] - {}[{},{}] = {}", m, m, i, j, m, j,
-                      i, diff)};
+          fmt::format("'{}' must be symmetric, but {}[{},{}] - {}[{},{}] = {}",
+                      shown.empty() ? m : shown, m, i, j, m, j, i, diff)};
 }
 UserError not_psd(const Loc& l, std::string_view m, std::string_view where,
                   std::string_view detail) {

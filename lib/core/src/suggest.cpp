@@ -36,6 +36,7 @@ std::string closest(std::string_view word, const std::vector<std::string>& candi
   for (const auto& c : candidates) {
     if (c == word) continue;
     std::size_t d = lower(c) == lw ? 0 : edit_distance(word, c);
+    if (d > 0 && d >= word.size()) continue;  // 'y' is no misspelling of 'x'
     if (d < best_d) {
       best_d = d;
       best = c;

@@ -9,6 +9,7 @@
 
 #include <cctype>
 #include <functional>
+#include <sstream>
 
 #include "idapbc/core/errors.hpp"
 #include "idapbc/core/suggest.hpp"
@@ -59,7 +60,7 @@ class Parser {
 
   GiNaC::ex run() {
     if (text_.size() > limits_.max_length)
-      throw errors::expression_too_large(at(0), limits_.max_length);
+      throw errors::expression_too_long(at(0), limits_.max_length);
     tokenize();
     if (tokens_[0].kind == Tok::end) throw errors::expr_syntax(at(0), "empty expression");
     GiNaC::ex e = sum(0);
@@ -121,9 +122,9 @@ class Parser {
         tokens_.push_back({Tok::comma, ",", i++});
       } else {
         std::string shown = (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
-                                ? "a non-ASCII or control character"
-                                : "'" + std::string(1, c) + "'";
-        throw errors::expr_syntax(at(i), "unexpected character " + shown + " in expression");
+                                ? "non-ASCII or control character"
+                                : "character '" + std::string(1, c) + "'";
+        throw errors::expr_syntax(at(i), "unexpected " + shown + " in expression");
       }
     }
     tokens_.push_back({Tok::end, "", n});
@@ -158,12 +159,12 @@ class Parser {
     }
   }
 
+  // `depth` counts open parentheses, signs, exponents and calls.
   GiNaC::ex sum(int depth) {
-    enter(depth, peek().pos);
-    GiNaC::ex e = product(depth + 1);
+    GiNaC::ex e = product(depth);
     while (is_op('+') || is_op('-')) {
       char op = take().text[0];
-      GiNaC::ex r = product(depth + 1);
+      GiNaC::ex r = product(depth);
       e = op == '+' ? e + r : e - r;
     }
     return e;
@@ -173,7 +174,7 @@ class Parser {
     GiNaC::ex e = unary(depth);
     while (is_op('*') || is_op('/')) {
       const Token& t = take();
-      GiNaC::ex r = unary(depth + 1);
+      GiNaC::ex r = unary(depth);
       if (t.text[0] == '*') {
         e = e * r;
       } else {
@@ -185,22 +186,20 @@ class Parser {
   }
 
   GiNaC::ex unary(int depth) {
-    enter(depth, peek().pos);
-    if (is_op('-')) {
-      take();
-      return -unary(depth + 1);
+    if (is_op('-') || is_op('+')) {
+      const Token& t = take();
+      enter(depth + 1, t.pos);
+      GiNaC::ex e = unary(depth + 1);
+      return t.text[0] == '-' ? -e : e;
     }
-    if (is_op('+')) {
-      take();
-      return unary(depth + 1);
-    }
-    return power(depth + 1);
+    return power(depth);
   }
 
   GiNaC::ex power(int depth) {
     GiNaC::ex base = primary(depth);
     if (!is_op('^')) return base;
     const Token& t = take();
+    enter(depth + 1, t.pos);
     std::size_t epos = peek().pos;
     GiNaC::ex expo = unary(depth + 1);
     check_exponent(expo, epos);
@@ -252,12 +251,12 @@ class Parser {
   }
 
   GiNaC::ex primary(int depth) {
-    enter(depth, peek().pos);
     const Token& t = take();
     switch (t.kind) {
       case Tok::number:
         return number(t);
       case Tok::lparen: {
+        enter(depth + 1, t.pos);
         GiNaC::ex e = sum(depth + 1);
         if (peek().kind != Tok::rparen) {
           if (peek().kind == Tok::end)
@@ -276,6 +275,7 @@ class Parser {
 
   std::vector<GiNaC::ex> arguments(int depth) {
     const Token& open = take();  // '('
+    enter(depth + 1, open.pos);
     std::vector<GiNaC::ex> args;
     if (peek().kind == Tok::rparen) {
       take();
@@ -308,7 +308,11 @@ class Parser {
       if (!call) throw errors::missing_arguments(at(t.pos), n);
       auto args = arguments(depth);
       if (args.size() != 1) throw errors::arity(at(t.pos), n, 1, args.size());
-      return guarded(t.pos, "'" + n + "' at this argument", [&] { return f(args[0]); });
+      std::ostringstream shown;
+      shown << n << "(" << args[0] << ")";
+      std::string what = shown.str();
+      if (what.size() > 60) what = n + "(...)";
+      return guarded(t.pos, what, [&] { return f(args[0]); });
     }
     const NameEntry* e = table_.find(n);
     if (!e) {

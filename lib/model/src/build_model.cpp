@@ -60,7 +60,8 @@ class Checker {
       for (unsigned j = i + 1; j < mat.cols(); ++j) {
         GiNaC::ex d = mat(i, j) - mat(j, i);
         if (!expr::vanishes(d))
-          throw errors::not_symmetric(where, name, i + 1, j + 1, str(GiNaC::normal(d)));
+          throw errors::not_symmetric(where, name, i + 1, j + 1, str(GiNaC::normal(d)),
+                                      name + " = Md_Minv*M");
       }
   }
 
@@ -187,7 +188,7 @@ void build_mechanical(Model& m, Checker& c) {
     c.only_q(*s.Md_Minv);
     m.Md_Minv = s.Md_Minv->to_ginac();
     m.M_d = m.Md_Minv.mul(m.M);
-    c.symmetric(m.M_d, "M_d = Md_Minv*M", s.Md_Minv->where);
+    c.symmetric(m.M_d, "M_d", s.Md_Minv->where);
     m.kinetic_shaping = true;
   } else {
     m.M_d = m.M;

@@ -6,8 +6,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
+#include <string_view>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "idapbc/core/errors.hpp"
 #include "idapbc/core/suggest.hpp"
@@ -68,33 +71,100 @@ std::string type_name(const YAML::Node& n) {
 }
 
 // Rejects documents nested too deeply before yaml-cpp recurses into them.
-void check_nesting(const SourceText& src) {
-  int depth = 0, line = 1, col = 1;
-  char quote = 0;
-  bool comment = false;
-  for (char c : src.text) {
-    if (c == '\n') {
-      ++line;
-      col = 1;
-      comment = false;
-      if (quote == '\'') quote = 0;  // single-quoted flow scalars rarely span lines
-      continue;
+// Counts flow brackets and block levels (indentation and "- " items; the
+// root map is level 0), skipping quoted text, comments and block scalars.
+class NestingScanner {
+ public:
+  explicit NestingScanner(const SourceText& src) : src_(src) {}
+
+  void run() {
+    std::size_t i = 0, n = src_.text.size();
+    while (i < n) {
+      std::size_t e = src_.text.find('\n', i);
+      if (e == std::string::npos) e = n;
+      line(std::string_view(src_.text).substr(i, e - i));
+      ++line_no_;
+      i = e + 1;
     }
-    if (!comment && !quote) {
-      if (c == '#') comment = true;
-      else if (c == '"' || c == '\'') quote = c;
-      else if (c == '[' || c == '{') {
-        if (++depth > kMaxNesting)
-          throw errors::nesting_too_deep({src.file, line, col, ""}, kMaxNesting);
-      } else if (c == ']' || c == '}') {
-        --depth;
-      }
-    } else if (quote && c == quote) {
-      quote = 0;
-    }
-    ++col;
   }
-}
+
+ private:
+  void fail(std::size_t col) const {
+    throw errors::nesting_too_deep({src_.file, line_no_, static_cast<int>(col) + 1, ""}, kMaxNesting);
+  }
+
+  void line(std::string_view l) {
+    std::size_t indent = l.find_first_not_of(' ');
+    bool blank = indent == std::string_view::npos || l[indent] == '#' || l[indent] == '\r';
+    std::size_t pos = 0;
+    if (quote_ == 0 && flow_ == 0 && !blank) {
+      if (scalar_parent_ >= 0 && static_cast<long>(indent) > scalar_parent_) return;  // block scalar text
+      scalar_parent_ = -1;
+      while (!indents_.empty() && indents_.back() > indent) indents_.pop_back();
+      if (indents_.empty() || indent > indents_.back()) indents_.push_back(indent);
+      int depth = static_cast<int>(indents_.size()) - 1;
+      if (depth > kMaxNesting) fail(indent);
+      pos = indent;
+      // "- - - x": each item marker opens one more level.
+      int k = 0;
+      while (pos + 1 <= l.size() && l[pos] == '-' && (pos + 1 == l.size() || l[pos + 1] == ' ')) {
+        if (depth + k > kMaxNesting) fail(pos);
+        ++k;
+        pos += 2;
+        while (pos < l.size() && l[pos] == ' ') ++pos;
+      }
+      block_depth_ = depth + k;
+    } else if (blank && quote_ == 0) {
+      return;
+    }
+    char prev = 0;  // previous non-space character on this line
+    for (std::size_t c = pos; c < l.size(); ++c) {
+      char ch = l[c];
+      if (quote_ == '"') {
+        if (ch == '\\') ++c;
+        else if (ch == '"') quote_ = 0;
+        continue;
+      }
+      if (quote_ == '\'') {
+        if (ch == '\'' && c + 1 < l.size() && l[c + 1] == '\'') ++c;
+        else if (ch == '\'') quote_ = 0;
+        continue;
+      }
+      if (ch == '#' && (c == 0 || l[c - 1] == ' ' || l[c - 1] == '\t')) break;
+      if ((ch == '"' || ch == '\'') &&
+          (prev == 0 || prev == ':' || prev == '[' || prev == '{' || prev == ',' || prev == '-' ||
+           prev == '?')) {
+        quote_ = ch;
+      } else if (ch == '[' || ch == '{') {
+        if (block_depth_ + ++flow_ > kMaxNesting) fail(c);
+      } else if ((ch == ']' || ch == '}') && flow_ > 0) {
+        --flow_;
+      }
+      if (ch != ' ' && ch != '\t') prev = ch;
+    }
+    // A line ending in a block scalar indicator: the following, more
+    // indented lines are text.
+    if (quote_ == 0 && flow_ == 0) {
+      std::string_view t = l.substr(0, l.find(" #"));
+      while (!t.empty() && (t.back() == ' ' || t.back() == '\r')) t.remove_suffix(1);
+      while (!t.empty() && (t.back() == '-' || t.back() == '+' || std::isdigit(static_cast<unsigned char>(t.back()))))
+        t.remove_suffix(1);
+      if (!t.empty() && (t.back() == '|' || t.back() == '>') && t.size() >= 2 &&
+          (t[t.size() - 2] == ' ' || t[t.size() - 2] == ':'))
+        scalar_parent_ = static_cast<long>(indent == std::string_view::npos ? 0 : indent);
+    }
+  }
+
+  const SourceText& src_;
+  int line_no_ = 1;
+  std::vector<std::size_t> indents_;
+  int block_depth_ = 0;
+  int flow_ = 0;
+  char quote_ = 0;
+  long scalar_parent_ = -1;
+};
+
+void check_nesting(const SourceText& src) { NestingScanner(src).run(); }
 
 struct Entry {
   std::string key;
@@ -108,6 +178,8 @@ class Reader {
   Reader(const SourceText& src, Spec& spec) : src_(src), spec_(spec) {}
 
   SourceLocation loc(const YAML::Node& n, const std::string& path) const {
+    if (n.IsNull())
+      if (auto k = key_locs_.find(path); k != key_locs_.end()) return k->second;
     YAML::Mark m = n.Mark();
     if (m.is_null()) return {src_.file, 1, 1, path.empty() ? "/" : path};
     return {src_.file, m.line + 1, m.column + 1, path.empty() ? "/" : path};
@@ -129,7 +201,7 @@ class Reader {
     for (auto it = n.begin(); it != n.end(); ++it) {
       const YAML::Node k = it->first;
       std::string sub = path + "/";
-      if (!k.IsScalar()) throw errors::wrong_type(loc(k, path), what + " key", "a name", type_name(k));
+      if (!k.IsScalar()) throw errors::wrong_type(loc(k, path), "a key of " + what, "a name", type_name(k));
       std::string key = k.Scalar();
       sub += key;
       if (auto s = seen.find(key); s != seen.end())
@@ -137,6 +209,7 @@ class Reader {
       seen[key] = k.Mark().line + 1;
       if (allowed && std::find(allowed->begin(), allowed->end(), key) == allowed->end())
         throw errors::unknown_key(loc(k, sub), key, closest(key, *allowed));
+      key_locs_.emplace(sub, loc(k, sub));
       out.push_back({key, k, it->second, sub});
     }
     return out;
@@ -356,9 +429,11 @@ class Reader {
       f.where = loc(u.key_node, u.path);
       for (const auto& [arg, where] : names(u.value, u.path, "the arguments of '" + u.key + "'")) {
         const expr::NameEntry* a = spec_.symbols.find(arg);
-        if (!a || (a->kind != expr::NameKind::state && a->kind != expr::NameKind::variable &&
-                   a->kind != expr::NameKind::momentum))
-          throw errors::unknown_symbol(where, arg, closest(arg, spec_.symbols.names()));
+        if (!a) throw errors::unknown_symbol(where, arg, closest(arg, spec_.symbols.names()));
+        if (a->kind != expr::NameKind::state && a->kind != expr::NameKind::variable &&
+            a->kind != expr::NameKind::momentum)
+          throw errors::bad_value(where, fmt::format("the arguments of '{}' must be states, but '{}' is {}",
+                                                     u.key, arg, expr::describe(a->kind)));
         f.arguments.push_back(GiNaC::ex_to<GiNaC::symbol>(a->value));
       }
       spec_.symbols.declare_function(u.key, static_cast<unsigned>(f.arguments.size()), f.where);
@@ -390,7 +465,7 @@ class Reader {
     spec_.equations_where = loc(e.value, e.path);
     if (!e.value.IsSequence() || e.value.size() == 0)
       throw errors::wrong_type(loc(e.value, e.path), "equations", "a non-empty list of equations",
-                               type_name(e.value));
+                               e.value.IsSequence() ? "an empty list" : type_name(e.value));
     for (std::size_t i = 0; i < e.value.size(); ++i) {
       std::string p = fmt::format("{}/{}", e.path, i);
       Equation eq;
@@ -438,7 +513,7 @@ class Reader {
       }
     }
     if (spec_.M_d && spec_.Md_Minv)
-      throw errors::conflicting_kind(spec_.Md_Minv->where, "M_d", "Md_Minv");
+      throw errors::conflicting_design(key_locs_.at(e.path + "/Md_Minv"), "M_d", "Md_Minv");
   }
 
   void read_equilibrium(const Entry& d) {
@@ -449,6 +524,8 @@ class Reader {
       const expr::NameEntry* s = spec_.symbols.find(a.key);
       bool ok = s && GiNaC::is_a<GiNaC::symbol>(s->value) &&
                 std::find(coords.begin(), coords.end(), s->value) != coords.end();
+      if (!ok && s)
+        throw errors::not_a_state(loc(a.key_node, a.path), a.key, expr::describe(s->kind));
       if (!ok) {
         std::vector<std::string> cand;
         for (const auto& c : coords) cand.push_back(c.get_name());
@@ -458,6 +535,20 @@ class Reader {
       for (const auto& c : coords)
         if (v.value.has(c))
           throw errors::state_dependent(v.where, fmt::format("the equilibrium value of '{}' must not depend on the states", a.key));
+      GiNaC::exmap values;
+      for (const auto& p : spec_.parameters)
+        if (p.value) values[p.symbol] = *p.value;
+      try {
+        GiNaC::ex f = GiNaC::evalf(v.value.subs(values));
+        if (GiNaC::is_a<GiNaC::numeric>(f) && !GiNaC::ex_to<GiNaC::numeric>(f).is_real()) {
+          std::ostringstream os;
+          os << v.value.subs(values);
+          throw errors::bad_value(v.where, fmt::format("the equilibrium value of '{}' must be real, not {}",
+                                                       a.key, os.str()));
+        }
+      } catch (const GiNaC::pole_error&) {
+        throw errors::undefined_value(v.where, fmt::format("the equilibrium value of '{}'", a.key));
+      }
       given.insert(a.key);
       spec_.equilibrium.push_back({GiNaC::ex_to<GiNaC::symbol>(s->value), v});
     }
@@ -473,7 +564,8 @@ class Reader {
         try {
           spec_.expect.invariants = x.value.as<int>();
         } catch (const YAML::Exception&) {
-          throw errors::wrong_type(loc(x.value, x.path), "invariants", "an integer", type_name(x.value));
+          throw errors::wrong_type(loc(x.value, x.path), "invariants", "an integer",
+                                   x.value.IsScalar() ? "'" + x.value.Scalar() + "'" : type_name(x.value));
         }
       }
     }
@@ -482,6 +574,7 @@ class Reader {
  private:
   const SourceText& src_;
   Spec& spec_;
+  std::map<std::string, SourceLocation> key_locs_;  // path -> position of its key
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 // that absurd inputs are refused before any parsing.
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -37,6 +38,8 @@ SourceText read_source(const std::string& path) {
     src.text = read_all(std::cin, where);
     return src;
   }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw errors::cannot_read(where, "it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw errors::cannot_read(where, std::strerror(errno));
   in.seekg(0, std::ios::end);

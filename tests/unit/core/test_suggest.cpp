@@ -20,4 +20,6 @@ TEST(Closest, SuggestsNearNames) {
 TEST(Closest, NothingWhenFar) {
   EXPECT_EQ(closest("completely", {"x1", "x2"}), "");
   EXPECT_EQ(closest("x1", {"x1"}), "");  // itself is not a suggestion
+  EXPECT_EQ(closest("y", {"x", "z"}), "");  // one letter is no misspelling of another
+  EXPECT_EQ(closest("x3", {"x1", "x2"}), "x1");
 }

@@ -78,7 +78,7 @@ TEST_F(Fixture, FunctionErrors) {
 TEST_F(Fixture, MathErrors) {
   EXPECT_EQ(err("1/(x - x)"), "t.yaml:5:11: error[division_by_zero]: division by zero (at /H)");
   EXPECT_EQ(err("0^(-1)"), "t.yaml:5:11: error[division_by_zero]: division by zero (at /H)");
-  EXPECT_EQ(err("log(0)"), "t.yaml:5:10: error[undefined_value]: 'log' at this argument is undefined (at /H)");
+  EXPECT_EQ(err("log(0)"), "t.yaml:5:10: error[undefined_value]: log(0) is undefined (at /H)");
 }
 
 TEST_F(Fixture, LimitsRefuseQuickly) {

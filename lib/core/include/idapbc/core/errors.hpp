@@ -24,10 +24,12 @@ UserError wrong_type(const Loc&, std::string_view key, std::string_view expected
 UserError missing_key(const Loc&, std::string_view key);
 UserError unknown_key(const Loc&, std::string_view key, std::string_view suggestion);
 UserError duplicate_key(const Loc&, std::string_view key, int first_line);
+UserError not_a_state(const Loc&, std::string_view name, std::string_view is_what);
 UserError key_not_allowed(const Loc&, std::string_view key, std::string_view kind);
 UserError missing_kind(const Loc&);
 UserError conflicting_kind(const Loc&, std::string_view first, std::string_view second);
 UserError bad_value(const Loc&, std::string_view what);
+UserError conflicting_design(const Loc&, std::string_view first, std::string_view second);
 
 // Names
 UserError bad_name(const Loc&, std::string_view name);
@@ -48,13 +50,15 @@ UserError undefined_value(const Loc&, std::string_view what);
 UserError exponent_too_large(const Loc&, std::string_view exponent, int limit);
 UserError expression_too_deep(const Loc&, int limit);
 UserError expression_too_large(const Loc&, std::size_t limit);
+UserError expression_too_long(const Loc&, std::size_t limit);
 UserError number_too_long(const Loc&, std::size_t limit);
 
 // Model checks
 UserError matrix_shape(const Loc&, std::string_view what);
 UserError not_skew(const Loc&, std::string_view matrix, int i, int j, std::string_view sum);
+// `shown` names the matrix in the message when it differs from `matrix`.
 UserError not_symmetric(const Loc&, std::string_view matrix, int i, int j,
-                        std::string_view diff);
+                        std::string_view diff, std::string_view shown = {});
 UserError not_psd(const Loc&, std::string_view matrix, std::string_view where,
                   std::string_view detail);
 UserError rank_deficient(const Loc&, std::string_view matrix, unsigned expected,

@@ -1,0 +1,139 @@
+#!/usr/bin/env python3
+"""CLI tests on the built binary: options, exit codes, stdin, output files,
+JSON validity, and LaTeX that pdflatex compiles.
+
+Usage: test_cli.py --idapbc BIN --specs DIR
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+BIN = None
+SPECS = None
+
+
+def run(*args, stdin=None, cwd=None):
+    t0 = time.monotonic()
+    p = subprocess.run([BIN, *args], input=stdin, capture_output=True, text=True, cwd=cwd,
+                       timeout=60)
+    p.elapsed = time.monotonic() - t0
+    return p
+
+
+def shipped():
+    return sorted(os.path.join(SPECS, f) for f in os.listdir(SPECS) if f.endswith(".yaml"))
+
+
+class Cli(unittest.TestCase):
+    def test_help_and_version(self):
+        p = run("--help")
+        self.assertEqual(p.returncode, 0)
+        self.assertIn("pdes", p.stdout)
+        p = run("--version")
+        self.assertEqual(p.returncode, 0)
+        self.assertRegex(p.stdout.strip(), r"^idapbc \d+\.\d+\.\d+$")
+        p = run("pdes", "--help")
+        self.assertEqual(p.returncode, 0)
+        self.assertIn("--format", p.stdout)
+
+    def test_usage_errors_exit_2_with_one_line(self):
+        for args in [(), ("pdes",), ("pdes", "x.yaml", "--format", "xml"), ("frobnicate",),
+                     ("pdes", "a.yaml", "--bogus")]:
+            p = run(*args)
+            self.assertEqual(p.returncode, 2, args)
+            self.assertEqual(p.stdout, "", args)
+            self.assertEqual(len(p.stderr.strip().splitlines()), 1, (args, p.stderr))
+            self.assertIn("error[usage]", p.stderr, args)
+
+    def test_missing_file(self):
+        p = run("pdes", "no/such/spec.yaml")
+        self.assertEqual(p.returncode, 2)
+        self.assertEqual(p.stdout, "")
+        self.assertEqual(p.stderr.strip(),
+                         "no/such/spec.yaml: error[io]: cannot read the spec: No such file or directory")
+
+    def test_directory_is_not_a_spec(self):
+        p = run("pdes", SPECS)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("error[io]", p.stderr)
+
+    def test_stdin_gives_same_result_as_file(self):
+        spec = shipped()[0]
+        with open(spec) as f:
+            text = f.read()
+        a = run("pdes", spec, "--format", "json")
+        b = run("pdes", "-", "--format", "json", stdin=text)
+        self.assertEqual(a.returncode, 0, a.stderr)
+        self.assertEqual(b.returncode, 0, b.stderr)
+        self.assertEqual(json.loads(a.stdout), json.loads(b.stdout))
+
+    def test_stdin_errors_name_stdin(self):
+        p = run("pdes", "-", stdin="name: a\nstates: [x]\nH: \"y\"\nJ: [[0]]\ng: [[1]]\n")
+        self.assertEqual(p.returncode, 2)
+        self.assertEqual(p.stderr.strip(),
+                         "<stdin>:3:5: error[unknown_symbol]: 'y' is not declared (at /H)")
+
+    def test_output_file(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "r.json")
+            p = run("pdes", shipped()[0], "--format", "json", "-o", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(p.stdout, "")
+            with open(out) as f:
+                self.assertIn("pdes", json.load(f))
+            p = run("pdes", shipped()[0], "-o", os.path.join(d, "no", "dir", "x"))
+            self.assertEqual(p.returncode, 2)
+
+    def test_json_contract_on_every_shipped_spec(self):
+        for spec in shipped():
+            p = run("pdes", spec, "--format", "json")
+            self.assertEqual(p.returncode, 0, (spec, p.stderr))
+            j = json.loads(p.stdout)
+            self.assertEqual(j["name"], os.path.basename(spec)[:-5])
+            self.assertEqual(j["status"], "derived")
+            self.assertIn(j["kind"], ["pch", "mechanical", "pde"])
+            self.assertGreater(len(j["pdes"]), 0)
+            self.assertEqual(len(j["pdes"]), len(j["pfaffian"]))
+            for pde, pf in zip(j["pdes"], j["pfaffian"]):
+                self.assertEqual(len(pde["coefficients"]), len(pde["variables"]))
+                self.assertEqual(len(pf["ratios"]), len(pde["variables"]) + 1)
+
+    def test_text_is_default(self):
+        p = run("pdes", shipped()[0])
+        self.assertEqual(p.returncode, 0)
+        self.assertIn("matching PDE", p.stdout)
+        self.assertIn("Pfaffian:", p.stdout)
+
+    @unittest.skipUnless(shutil.which("pdflatex"), "pdflatex not installed")
+    def test_latex_standalone_compiles(self):
+        for spec in shipped():
+            with tempfile.TemporaryDirectory() as d:
+                tex = os.path.join(d, "out.tex")
+                p = run("pdes", spec, "--format", "latex", "--standalone", "-o", tex)
+                self.assertEqual(p.returncode, 0, p.stderr)
+                c = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error",
+                                    "out.tex"], cwd=d, capture_output=True, text=True, timeout=120)
+                self.assertEqual(c.returncode, 0, (spec, c.stdout[-2000:]))
+                self.assertTrue(os.path.exists(os.path.join(d, "out.pdf")))
+
+    def test_latex_fragment_is_an_align(self):
+        p = run("pdes", os.path.join(SPECS, "cable_planar.yaml"), "--format", "latex")
+        self.assertEqual(p.returncode, 0)
+        self.assertTrue(p.stdout.startswith("\\begin{align}"))
+        self.assertIn("\\theta", p.stdout)
+        self.assertNotIn("\\documentclass", p.stdout)
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--idapbc", required=True)
+    ap.add_argument("--specs", required=True)
+    a, rest = ap.parse_known_args()
+    BIN, SPECS = os.path.abspath(a.idapbc), os.path.abspath(a.specs)
+    unittest.main(argv=[sys.argv[0], *rest])
