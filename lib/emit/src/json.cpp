@@ -2,14 +2,11 @@
 #include <sstream>
 
 #include "idapbc/emit/emit.hpp"
+#include "idapbc/expr/print.hpp"
 
 namespace idapbc::emit {
 
-std::string to_string(const GiNaC::ex& e) {
-  std::ostringstream os;
-  os << GiNaC::dflt << e;
-  return os.str();
-}
+std::string to_string(const GiNaC::ex& e) { return expr::print(e); }
 
 namespace {
 

@@ -5,15 +5,12 @@
 #include <sstream>
 
 #include "idapbc/emit/emit.hpp"
+#include "idapbc/expr/print.hpp"
 #include "idapbc/expr/tex_name.hpp"
 
 namespace idapbc::emit {
 
-std::string to_latex(const GiNaC::ex& e) {
-  std::ostringstream os;
-  os << GiNaC::latex << e;
-  return os.str();
-}
+std::string to_latex(const GiNaC::ex& e) { return expr::print(e, expr::Style::latex); }
 
 namespace {
 

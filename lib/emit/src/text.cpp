@@ -5,6 +5,7 @@
 
 #include "idapbc/emit/emit.hpp"
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/print.hpp"
 
 namespace idapbc::emit {
 
@@ -16,7 +17,7 @@ std::string linear_form(const std::vector<GiNaC::ex>& coefficients,
     if (c.is_zero()) continue;
     bool negative = false;
     GiNaC::ex a = c;
-    if (!GiNaC::is_a<GiNaC::add>(c) && expr::sign_is_negative(c)) {
+    if (!GiNaC::is_a<GiNaC::add>(c) && expr::leading_minus(c)) {
       negative = true;
       a = -c;
     }

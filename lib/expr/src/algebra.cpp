@@ -1,5 +1,6 @@
 // Simplification, zero tests and row cleaning (see algebra.hpp).
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/print.hpp"
 
 #include <array>
 #include <random>
@@ -142,14 +143,15 @@ void clean_row(std::vector<GiNaC::ex>& row) {
       if (!n.is_zero() && GiNaC::divide(n, g, q)) n = q;
     }
   }
-  for (const auto& n : num) {
-    if (n.is_zero()) continue;
-    if (sign_is_negative(n))
-      for (auto& m : num) m = (-m).expand();
-    break;
-  }
   for (std::size_t i = 0; i < row.size(); ++i)
     row[i] = num[i].subs(repl, GiNaC::subs_options::no_pattern);
+  // A canonical sign: the first nonzero entry's canonical form has no leading minus.
+  for (const auto& r : row) {
+    if (r.is_zero()) continue;
+    if (leading_minus(r))
+      for (auto& m : row) m = (-m).expand();
+    break;
+  }
 }
 
 unsigned rank(const GiNaC::matrix& m) {

@@ -6,6 +6,7 @@
 
 #include "idapbc/core/errors.hpp"
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/print.hpp"
 #include "idapbc/model/model.hpp"
 
 namespace idapbc::model {
@@ -13,9 +14,7 @@ namespace idapbc::model {
 namespace {
 
 std::string str(const GiNaC::ex& e) {
-  std::ostringstream os;
-  os << e;
-  std::string s = os.str();
+  std::string s = expr::print(e);
   return s.size() > 80 ? s.substr(0, 77) + "..." : s;
 }
 

@@ -1,0 +1,280 @@
+// Canonical printing in input syntax and LaTeX (see print.hpp).
+#include "idapbc/expr/print.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <sstream>
+#include <string_view>
+#include <vector>
+
+#include "idapbc/expr/tex_name.hpp"
+
+namespace idapbc::expr {
+
+namespace {
+
+enum Prec { kAdd = 1, kMul = 2, kPow = 3, kAtom = 4 };
+
+bool natural_less(const std::string& a, const std::string& b) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+      std::size_t i2 = i, j2 = j;
+      while (i2 < a.size() && std::isdigit(static_cast<unsigned char>(a[i2]))) ++i2;
+      while (j2 < b.size() && std::isdigit(static_cast<unsigned char>(b[j2]))) ++j2;
+      std::string_view x(a.data() + i, i2 - i), y(b.data() + j, j2 - j);
+      if (x.size() != y.size()) return x.size() < y.size();
+      if (x != y) return x < y;
+      i = i2;
+      j = j2;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+// The negative sign of a term, if any, and the term without it.
+std::pair<bool, GiNaC::ex> split_sign(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    if (n.is_real() && n.is_negative()) return {true, -e};
+  }
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    const GiNaC::ex last = e.op(e.nops() - 1);
+    if (GiNaC::is_a<GiNaC::numeric>(last)) {
+      const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(last);
+      if (n.is_real() && n.is_negative()) return {true, -e};
+    }
+  }
+  return {false, e};
+}
+
+int degree(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::function>(e)) return 1;
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    const GiNaC::ex& x = e.op(1);
+    if (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer())
+      return degree(e.op(0)) * GiNaC::ex_to<GiNaC::numeric>(x).to_int();
+    return degree(e.op(0));
+  }
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    int d = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) d += degree(e.op(i));
+    return d;
+  }
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    int d = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) d = std::max(d, degree(e.op(i)));
+    return d;
+  }
+  return 0;
+}
+
+std::string num_str(const GiNaC::numeric& n) {
+  std::ostringstream os;
+  os << n;
+  return os.str();
+}
+
+bool is_builtin(const std::string& n) {
+  static constexpr std::array<std::string_view, 12> names = {
+      "sin", "cos", "tan", "exp", "log", "asin", "acos", "atan", "sinh", "cosh", "tanh", "abs"};
+  return std::find(names.begin(), names.end(), n) != names.end();
+}
+
+std::string latex_function(const std::string& n) {
+  if (n == "asin") return "\\arcsin";
+  if (n == "acos") return "\\arccos";
+  if (n == "atan") return "\\arctan";
+  return "\\" + n;
+}
+
+class Printer {
+ public:
+  explicit Printer(Style s) : latex_(s == Style::latex) {}
+
+  std::string str(const GiNaC::ex& e, int context = 0) {
+    auto [neg, a] = split_sign(e);
+    if (neg) {
+      std::string s = "-" + body(a, kMul);
+      return context > kAdd ? paren(s) : s;
+    }
+    return body(e, context);
+  }
+
+  // Terms of a sum in canonical order, with their signs.
+  std::vector<std::pair<bool, std::string>> terms(const GiNaC::ex& e) {
+    struct T {
+      int deg;
+      bool neg;
+      std::string text;
+    };
+    std::vector<T> ts;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      auto [neg, a] = split_sign(e.op(i));
+      ts.push_back({degree(a), neg, body(a, kAdd)});
+    }
+    std::sort(ts.begin(), ts.end(), [](const T& x, const T& y) {
+      if (x.deg != y.deg) return x.deg > y.deg;
+      return natural_less(x.text, y.text);
+    });
+    std::vector<std::pair<bool, std::string>> out;
+    for (auto& t : ts) out.emplace_back(t.neg, t.text);
+    return out;
+  }
+
+ private:
+  std::string paren(const std::string& s) const {
+    return latex_ ? "\\left(" + s + "\\right)" : "(" + s + ")";
+  }
+
+  std::string body(const GiNaC::ex& e, int context) {
+    if (GiNaC::is_a<GiNaC::add>(e)) {
+      std::string s;
+      for (const auto& [neg, t] : terms(e)) {
+        if (s.empty()) s = neg ? "-" + t : t;
+        else s += (neg ? " - " : " + ") + t;
+      }
+      return context > kAdd ? paren(s) : s;
+    }
+    if (GiNaC::is_a<GiNaC::mul>(e)) return product(e, context);
+    if (GiNaC::is_a<GiNaC::power>(e)) return power(e, context);
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return number(GiNaC::ex_to<GiNaC::numeric>(e), context);
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      const std::string& n = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
+      return latex_ ? tex_name(n) : n;
+    }
+    if (e == GiNaC::Pi) return latex_ ? "\\pi" : "Pi";
+    if (GiNaC::is_a<GiNaC::function>(e) && !GiNaC::is_a<GiNaC::fderivative>(e)) return call(e);
+    std::ostringstream os;
+    if (latex_) os << GiNaC::latex << e;
+    else os << GiNaC::dflt << e;
+    return context > kAdd ? paren(os.str()) : os.str();
+  }
+
+  std::string number(const GiNaC::numeric& n, int context) {
+    if (n.is_rational() && !n.is_integer()) {
+      std::string p = num_str(n.numer()), q = num_str(n.denom());
+      if (latex_) return "\\frac{" + p + "}{" + q + "}";
+      return context >= kMul ? "(" + p + "/" + q + ")" : p + "/" + q;
+    }
+    std::ostringstream os;
+    os << n;
+    std::string s = os.str();
+    if (n.is_real() && n.is_negative() && context > kAdd) return paren(s);
+    return s;
+  }
+
+  std::string call(const GiNaC::ex& e) {
+    const std::string n = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    std::string args;
+    for (std::size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + str(e.op(i));
+    if (!latex_) return n + "(" + args + ")";
+    if (n == "exp") return "e^{" + args + "}";
+    if (n == "abs") return "\\left|" + args + "\\right|";
+    std::string head = is_builtin(n) ? latex_function(n) : tex_name(n);
+    return head + "\\left(" + args + "\\right)";
+  }
+
+  std::string power(const GiNaC::ex& e, int context) {
+    const GiNaC::ex& b = e.op(0);
+    const GiNaC::ex& x = e.op(1);
+    if (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_negative())
+      return product(e, context);  // 1/b^-x
+    if (x == GiNaC::numeric(1, 2))
+      return latex_ ? "\\sqrt{" + str(b) + "}" : "sqrt(" + str(b) + ")";
+    std::string xs;
+    bool simple_exp = GiNaC::is_a<GiNaC::symbol>(x) ||
+                      (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_pos_integer());
+    if (latex_) {
+      xs = str(x);
+      if (GiNaC::is_a<GiNaC::function>(b) && is_builtin(GiNaC::ex_to<GiNaC::function>(b).get_name()) &&
+          GiNaC::ex_to<GiNaC::function>(b).get_name() != "exp" &&
+          GiNaC::ex_to<GiNaC::function>(b).get_name() != "abs" && simple_exp) {
+        std::string f = call(b);
+        std::size_t open = f.find("\\left(");
+        return f.substr(0, open) + "^{" + xs + "}" + f.substr(open);
+      }
+      return base(b) + "^{" + xs + "}";
+    }
+    xs = simple_exp ? str(x, kAtom) : "(" + str(x) + ")";
+    return base(b) + "^" + xs;
+  }
+
+  std::string base(const GiNaC::ex& b) {
+    bool wrap = GiNaC::is_a<GiNaC::add>(b) || GiNaC::is_a<GiNaC::mul>(b) || GiNaC::is_a<GiNaC::power>(b) ||
+                (GiNaC::is_a<GiNaC::numeric>(b) &&
+                 (!GiNaC::ex_to<GiNaC::numeric>(b).is_integer() || GiNaC::ex_to<GiNaC::numeric>(b).is_negative()));
+    if (wrap) return paren(str(b));
+    if (latex_ && GiNaC::is_a<GiNaC::function>(b)) return paren(str(b));
+    return str(b, kPow);
+  }
+
+  // A product (sign already split off), as numerator / denominator.
+  std::string product(const GiNaC::ex& e, int context) {
+    GiNaC::numeric coeff = 1;
+    std::vector<GiNaC::ex> num, den;
+    auto add_factor = [&](const GiNaC::ex& f) {
+      if (GiNaC::is_a<GiNaC::numeric>(f)) {
+        coeff *= GiNaC::ex_to<GiNaC::numeric>(f);
+      } else if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+                 GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative()) {
+        den.push_back(GiNaC::pow(f.op(0), -f.op(1)));
+      } else {
+        num.push_back(f);
+      }
+    };
+    if (GiNaC::is_a<GiNaC::mul>(e)) {
+      for (std::size_t i = 0; i < e.nops(); ++i) add_factor(e.op(i));
+    } else {
+      add_factor(e);
+    }
+    auto join = [&](std::vector<GiNaC::ex>& fs, const GiNaC::numeric& c) {
+      std::vector<std::string> parts;
+      for (const auto& f : fs) parts.push_back(str(f, kMul));
+      std::sort(parts.begin(), parts.end(), natural_less);
+      if (c != 1 || parts.empty()) parts.insert(parts.begin(), num_str(c));
+      std::string s;
+      for (const auto& p : parts) s += (s.empty() ? "" : (latex_ ? " " : "*")) + p;
+      return std::make_pair(s, parts.size());
+    };
+    GiNaC::numeric p = coeff.is_rational() ? coeff.numer() : coeff;
+    GiNaC::numeric q = coeff.is_rational() ? coeff.denom() : GiNaC::numeric(1);
+    auto [top, ntop] = join(num, p);
+    std::string s;
+    if (den.empty() && q == 1) {
+      s = top;
+      (void)ntop;
+    } else {
+      auto [bottom, nbottom] = join(den, q);
+      if (latex_) {
+        s = "\\frac{" + top + "}{" + bottom + "}";
+      } else {
+        s = top + "/" + (nbottom == 1 ? bottom : "(" + bottom + ")");
+      }
+    }
+    if (!latex_ && context >= kPow) return "(" + s + ")";
+    return s;
+  }
+
+  bool latex_;
+};
+
+}  // namespace
+
+std::string print(const GiNaC::ex& e, Style style) { return Printer(style).str(e); }
+
+bool leading_minus(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    Printer p(Style::input);
+    auto ts = p.terms(e);
+    return !ts.empty() && ts.front().first;
+  }
+  return split_sign(e).first;
+}
+
+}  // namespace idapbc::expr
