@@ -104,6 +104,13 @@ class Cli(unittest.TestCase):
                 self.assertEqual(len(pde["coefficients"]), len(pde["variables"]))
                 self.assertEqual(len(pf["ratios"]), len(pde["variables"]) + 1)
 
+    def test_output_is_the_same_in_every_run(self):
+        # GiNaC's own term order changes with address-space layout; ours must not.
+        for spec in shipped():
+            for fmt in ("json", "latex", "text"):
+                outs = {run("pdes", spec, "--format", fmt).stdout for _ in range(4)}
+                self.assertEqual(len(outs), 1, (spec, fmt))
+
     def test_text_is_default(self):
         p = run("pdes", shipped()[0])
         self.assertEqual(p.returncode, 0)

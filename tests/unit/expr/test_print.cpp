@@ -1,0 +1,44 @@
+// The canonical printer: round trip through the parser, stable order, LaTeX.
+#include "helpers.hpp"
+#include "idapbc/expr/parse.hpp"
+#include "idapbc/expr/print.hpp"
+
+using namespace idapbc;
+
+namespace {
+struct Print : ::testing::Test {
+  expr::SymbolTable t;
+  void SetUp() override {
+    SourceLocation w{"t", 1, 1, ""};
+    for (const char* n : {"x", "y", "x2", "x10", "theta", "k"}) t.declare_symbol(n, expr::NameKind::state, w);
+    t.declare_function("lam", 1, w);
+  }
+  GiNaC::ex p(const std::string& s) { return expr::parse(s, t, {"t", 1, 1, ""}); }
+};
+}  // namespace
+
+TEST_F(Print, RoundTripsThroughTheParser) {
+  for (const char* s : {"x^2 + 2*x*y - 1/3", "-x/(2*k)", "sqrt(x^2 + y^2)/(x - y)^3",
+                        "sin(theta)^2*cos(theta) - exp(-x)", "x^(1/3) + x^(-2)", "lam(x^2)/lam(y)",
+                        "-(x + y)*(x - y)^2", "3/2*Pi*k", "log(x)*atan(y)", "(-2)^x"}) {
+    GiNaC::ex e = p(s);
+    std::string out = expr::print(e);
+    EXPECT_EQUIV(p(out), e) << s << " printed as " << out;
+  }
+}
+
+TEST_F(Print, CanonicalOrder) {
+  EXPECT_EQ(expr::print(p("1 + y + x^2")), "x^2 + y + 1");
+  EXPECT_EQ(expr::print(p("x10 + x2")), "x2 + x10");
+  EXPECT_EQ(expr::print(p("y*x*3")), "3*x*y");
+  EXPECT_EQ(expr::print(p("-x/(2*k)")), "-x/(2*k)");
+  EXPECT_TRUE(expr::leading_minus(p("-x + y^2 - 3")) == false);
+  EXPECT_TRUE(expr::leading_minus(p("-x^2 + y")));
+}
+
+TEST_F(Print, Latex) {
+  EXPECT_EQ(expr::print(p("sin(theta)^2"), expr::Style::latex), "\\sin^{2}\\left(\\theta\\right)");
+  EXPECT_EQ(expr::print(p("x2/k"), expr::Style::latex), "\\frac{x_{2}}{k}");
+  EXPECT_EQ(expr::print(p("sqrt(x)"), expr::Style::latex), "\\sqrt{x}");
+  EXPECT_EQ(expr::print(p("exp(x)"), expr::Style::latex), "e^{x}");
+}
