@@ -58,8 +58,14 @@ idapbc_stage(matching SOURCES lib/matching/src/annihilator.cpp lib/matching/src/
              DEPS idapbc::model)
 idapbc_stage(pfaffian SOURCES lib/pfaffian/src/pfaffian.cpp
              DEPS idapbc::matching)
+idapbc_stage(integrals SOURCES lib/integrals/src/quadrature.cpp lib/integrals/src/ode.cpp
+             lib/integrals/src/ansatz.cpp lib/integrals/src/first_integrals.cpp
+             DEPS idapbc::pfaffian)
+idapbc_stage(solution SOURCES lib/solution/src/solution.cpp
+             DEPS idapbc::integrals)
 idapbc_stage(emit SOURCES lib/emit/src/json.cpp lib/emit/src/latex.cpp lib/emit/src/text.cpp
-             DEPS idapbc::pfaffian nlohmann_json::nlohmann_json)
+             lib/emit/src/solution.cpp
+             DEPS idapbc::solution nlohmann_json::nlohmann_json)
 idapbc_stage(pipeline SOURCES lib/pipeline/src/pipeline.cpp
              DEPS idapbc::emit)
 

@@ -18,6 +18,7 @@ struct Options {
   std::string format = "text";
   std::string output;
   bool standalone = false;
+  double timeout = 60;
 };
 
 int write_output(const Options& o, const std::string& text) {
@@ -47,6 +48,29 @@ int run_pdes(const Options& o) {
   return write_output(o, text);
 }
 
+int run_solve(const Options& o) {
+  const auto source = idapbc::spec::read_source(o.spec);
+  const auto result = idapbc::pipeline::run_solve(source, idapbc::Deadline(o.timeout));
+  for (const auto& w : result.pfaffian.matching.model.diagnostics.warnings)
+    std::cerr << w.format() << "\n";
+  std::string text;
+  if (o.format == "json") text = idapbc::emit::solution_json(result).dump(2);
+  else if (o.format == "latex") text = idapbc::emit::solution_latex(result, o.standalone);
+  else text = idapbc::emit::solution_text(result);
+  int rc = write_output(o, text);
+  if (rc != 0) return rc;
+  if (result.timed_out()) return code(ExitCode::timeout);
+  return result.status() == "solved" ? code(ExitCode::ok) : code(ExitCode::not_solved);
+}
+
+void common_options(CLI::App* cmd, Options& o) {
+  cmd->add_option("spec", o.spec, "Spec file (YAML or JSON); '-' reads standard input")->required();
+  cmd->add_option("--format", o.format, "Output format")
+      ->check(CLI::IsMember({"text", "json", "latex"}));
+  cmd->add_option("-o,--output", o.output, "Write the output to FILE instead of standard output");
+  cmd->add_flag("--standalone", o.standalone, "LaTeX: a complete document for pdflatex");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -56,11 +80,12 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App* pdes = app.add_subcommand(
       "pdes", "Derive the matching PDEs and their Pfaffian (characteristic) systems");
-  pdes->add_option("spec", o.spec, "Spec file (YAML or JSON); '-' reads standard input")->required();
-  pdes->add_option("--format", o.format, "Output format")
-      ->check(CLI::IsMember({"text", "json", "latex"}));
-  pdes->add_option("-o,--output", o.output, "Write the output to FILE instead of standard output");
-  pdes->add_flag("--standalone", o.standalone, "LaTeX: a complete document for pdflatex");
+  common_options(pdes, o);
+  CLI::App* solve = app.add_subcommand(
+      "solve", "Solve the matching PDEs: invariants, particular solution, verified");
+  common_options(solve, o);
+  solve->add_option("--timeout", o.timeout, "Stop after SECONDS and report what was found (exit 3)")
+      ->check(CLI::NonNegativeNumber);
 
   try {
     app.parse(argc, argv);
@@ -77,6 +102,7 @@ int main(int argc, char** argv) {
 
   try {
     if (pdes->parsed()) return run_pdes(o);
+    if (solve->parsed()) return run_solve(o);
   } catch (const idapbc::UserError& e) {
     std::cerr << e.format() << "\n";
     return code(ExitCode::bad_input);

@@ -63,38 +63,59 @@ GiNaC::exset unknown_function_calls(const GiNaC::ex& e) {
   return calls;
 }
 
-bool vanishes(const GiNaC::ex& e) {
-  if (e.is_zero()) return true;
-  GiNaC::ex n;
+namespace {
+
+GiNaC::ex normal_form(const GiNaC::ex& e) {
   try {
-    n = GiNaC::normal(e);
+    GiNaC::ex n = GiNaC::normal(e);
+    if (n.is_zero() || (!n.has(GiNaC::sin(GiNaC::wild())) && !n.has(GiNaC::cos(GiNaC::wild())) &&
+                           !n.has(GiNaC::tan(GiNaC::wild()))))
+      return n;
+    GiNaC::ex t = n.subs(GiNaC::tan(GiNaC::wild()) == GiNaC::sin(GiNaC::wild()) / GiNaC::cos(GiNaC::wild()));
+    t = GiNaC::normal(t).expand();
+    t = t.subs(GiNaC::pow(GiNaC::sin(GiNaC::wild()), 2) == 1 - GiNaC::pow(GiNaC::cos(GiNaC::wild()), 2),
+               GiNaC::subs_options::algebraic);
+    return GiNaC::normal(t);
   } catch (const std::exception&) {
-    n = e;
+    return e;
   }
-  if (n.is_zero()) return true;
+}
+
+// Zero at 20 random points (50 digits)? Points with poles are skipped.
+bool numerically_zero(const GiNaC::ex& n) {
   GiNaC::exset symbols, calls;
   collect(n, symbols, calls);
-  DigitsGuard digits(40);
+  DigitsGuard digits(50);
   std::mt19937 rng(12345);
   std::uniform_int_distribution<int> pick(300, 2300);
+  const GiNaC::numeric tol = GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(10), -35));
   int zeros = 0;
-  for (int attempt = 0; attempt < 8 && zeros < 4; ++attempt) {
+  for (int attempt = 0; attempt < 30 && zeros < 20; ++attempt) {
     GiNaC::exmap point;
     for (const auto& s : symbols) point[s] = GiNaC::numeric(pick(rng), 1000);
     for (const auto& c : calls) point[c] = GiNaC::numeric(pick(rng), 1000);
     try {
       GiNaC::ex v = GiNaC::evalf(n.subs(point, GiNaC::subs_options::no_pattern));
       if (!GiNaC::is_a<GiNaC::numeric>(v)) return false;
-      if (GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) > GiNaC::numeric(1, 1000000) *
-                                                            GiNaC::pow(GiNaC::numeric(10), -24))
-        return false;
+      if (GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) > tol) return false;
       ++zeros;
     } catch (const std::exception&) {
       // a pole at this point: try another
     }
   }
-  return zeros >= 2;
+  return zeros >= 20;
 }
+
+}  // namespace
+
+std::string zero_evidence(const GiNaC::ex& e) {
+  if (e.is_zero()) return "symbolic";
+  GiNaC::ex n = normal_form(e);
+  if (n.is_zero()) return "symbolic";
+  return numerically_zero(n) ? "numeric" : "";
+}
+
+bool vanishes(const GiNaC::ex& e) { return !zero_evidence(e).empty(); }
 
 bool depends_on(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols) {
   for (const auto& s : symbols)

@@ -15,4 +15,11 @@ pfaffian::Pfaffian run_pdes(const spec::SourceText& source) {
   return pfaffian::derive_pfaffian(pdes);
 }
 
+solution::Solution run_solve(const spec::SourceText& source, const Deadline& deadline) {
+  // 1-4. as above.
+  pfaffian::Pfaffian p = run_pdes(source);
+  // 5. First integrals, particular solution, verification by substitution.
+  return solution::solve(p, deadline);
+}
+
 }  // namespace idapbc::pipeline

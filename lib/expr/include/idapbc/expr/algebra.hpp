@@ -9,6 +9,7 @@
 #include <ginac/ginac.h>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace idapbc::expr {
@@ -20,6 +21,11 @@ GiNaC::ex simplify(const GiNaC::ex& e);
 // points when the normal form is inconclusive).
 bool vanishes(const GiNaC::ex& e);
 inline bool equal(const GiNaC::ex& a, const GiNaC::ex& b) { return vanishes(a - b); }
+
+// How `e` was shown to be identically zero: "symbolic" (normal form after
+// rewriting tan and sin^2), "numeric" (zero at 20 random points in 50-digit
+// arithmetic), or "" when it is not zero.
+std::string zero_evidence(const GiNaC::ex& e);
 
 // True if `e` contains any of `symbols`.
 bool depends_on(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols);

@@ -9,4 +9,7 @@ namespace idapbc::pipeline {
 // spec -> model -> matching PDEs -> Pfaffian systems. Throws UserError.
 pfaffian::Pfaffian run_pdes(const spec::SourceText& source);
 
+// ... -> first integrals -> solution and verification.
+solution::Solution run_solve(const spec::SourceText& source, const Deadline& deadline);
+
 }  // namespace idapbc::pipeline

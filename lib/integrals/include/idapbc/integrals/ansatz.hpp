@@ -1,0 +1,39 @@
+// Undetermined coefficients: solutions of X_a u = f_a (a = 1..m) of the
+// form u = sum_k c_k b_k, the b_k monomials of bounded total degree in the
+// equation's own atoms: the variables, sin/cos of the angles present
+// (trigonometric sums expanded, sin^2 = 1 - cos^2), and the exp, log and
+// sqrt terms present. The conditions are linear in the c_k over the field
+// of the parameters. Sufficient, not necessary: whatever is returned
+// solves the equations; what is not found is simply not returned.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <vector>
+
+#include "idapbc/core/deadline.hpp"
+
+namespace idapbc::integrals {
+
+struct Operator {
+  std::vector<GiNaC::ex> coefficients;  // X = sum_i coefficients[i] d/dx_i
+};
+
+// Linearly independent nonconstant polynomial invariants (X_a u = 0 for all
+// a) of total degree <= degree, lowest degree first.
+std::vector<GiNaC::ex> ansatz_invariants(const std::vector<Operator>& ops,
+                                         const std::vector<GiNaC::symbol>& x, int degree,
+                                         const Deadline& deadline);
+
+// A solution of X_a u = f_a for all a of total degree <= degree, if one exists.
+std::optional<GiNaC::ex> ansatz_particular(const std::vector<Operator>& ops,
+                                           const std::vector<GiNaC::ex>& rhs,
+                                           const std::vector<GiNaC::symbol>& x, int degree,
+                                           const Deadline& deadline);
+
+// sin/cos of sums and small integer multiples expanded into products of
+// sin/cos of the single terms; tan = sin/cos.
+GiNaC::ex expand_trig(const GiNaC::ex& e);
+
+}  // namespace idapbc::integrals

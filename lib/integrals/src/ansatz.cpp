@@ -1,0 +1,423 @@
+// Undetermined coefficients over the equation's atoms (see ansatz.hpp).
+#include "idapbc/integrals/ansatz.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <tuple>
+
+#include "idapbc/expr/algebra.hpp"
+
+namespace idapbc::integrals {
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::symbol;
+
+constexpr std::size_t kMaxBasis = 90;
+
+bool linear_combination_of_symbols(const ex& g, std::vector<std::pair<ex, int>>& terms) {
+  ex e = g.expand();
+  auto one = [&](const ex& t) {
+    if (GiNaC::is_a<GiNaC::symbol>(t)) {
+      terms.push_back({t, 1});
+      return true;
+    }
+    if (GiNaC::is_a<GiNaC::mul>(t) && t.nops() == 2 && GiNaC::is_a<GiNaC::numeric>(t.op(1)) &&
+        GiNaC::is_a<GiNaC::symbol>(t.op(0))) {
+      const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(t.op(1));
+      if (n.is_integer() && GiNaC::abs(n) <= 4) {
+        terms.push_back({t.op(0), n.to_int()});
+        return true;
+      }
+    }
+    return false;
+  };
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    for (std::size_t i = 0; i < e.nops(); ++i)
+      if (!one(e.op(i))) return false;
+    return true;
+  }
+  return one(e);
+}
+
+// sin and cos of sum_k n_k y_k as polynomials in sin y_k, cos y_k.
+std::pair<ex, ex> sin_cos_of(const std::vector<std::pair<ex, int>>& terms) {
+  ex s = 0, c = 1;
+  for (const auto& [y, n] : terms) {
+    int k = std::abs(n);
+    ex sy = GiNaC::sin(y), cy = GiNaC::cos(y);
+    if (n < 0) sy = -sy;
+    for (int r = 0; r < k; ++r) {
+      ex s2 = s * cy + c * sy, c2 = c * cy - s * sy;
+      s = s2;
+      c = c2;
+    }
+  }
+  return {s.expand(), c.expand()};
+}
+
+struct TrigExpander : GiNaC::map_function {
+  ex operator()(const ex& e) override {
+    if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+      const std::string n = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      if (n == "sin" || n == "cos" || n == "tan") {
+        ex arg = e.op(0).map(*this);
+        std::vector<std::pair<ex, int>> terms;
+        bool ok = linear_combination_of_symbols(arg, terms) &&
+                  !(terms.size() == 1 && std::abs(terms[0].second) == 1);
+        if (ok) {
+          auto [s, c] = sin_cos_of(terms);
+          if (n == "sin") return s;
+          if (n == "cos") return c;
+          return s / c;
+        }
+        if (n == "tan") return GiNaC::sin(arg) / GiNaC::cos(arg);
+        return n == "sin" ? GiNaC::sin(arg) : GiNaC::cos(arg);
+      }
+    }
+    return e.map(*this);
+  }
+};
+
+// The generators of the ansatz and the rules to differentiate them.
+class AtomSpace {
+ public:
+  AtomSpace(const std::vector<symbol>& x, const std::vector<ex>& exprs) : x_(x) {
+    for (const auto& v : x) gens_.push_back(v);
+    for (const auto& e : exprs) collect(expand_trig(e));
+    finish();
+  }
+
+  bool ok() const { return ok_; }
+  const std::vector<symbol>& generators() const { return gens_; }
+
+  ex to_atoms(const ex& e) const {
+    ex t = expand_trig(e).subs(forward_, GiNaC::subs_options::no_pattern);
+    return t;
+  }
+  ex from_atoms(const ex& e) const { return e.subs(backward_, GiNaC::subs_options::no_pattern); }
+
+  bool supported(const ex& atomized) const {
+    // No function of the variables may remain.
+    bool bad = false;
+    std::function<void(const ex&)> walk = [&](const ex& e) {
+      if (bad) return;
+      if ((GiNaC::is_a<GiNaC::function>(e) ||
+           (GiNaC::is_a<GiNaC::power>(e) && !GiNaC::is_a<GiNaC::numeric>(e.op(1)))) &&
+          depends(e)) {
+        bad = true;
+        return;
+      }
+      if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+          !GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer() && depends(e.op(0))) {
+        bad = true;
+        return;
+      }
+      for (std::size_t i = 0; i < e.nops(); ++i) walk(e.op(i));
+    };
+    walk(atomized);
+    return !bad;
+  }
+
+  // Total derivative d/dx_i of an expression in the generators.
+  ex diff(const ex& p, std::size_t i) const {
+    ex d = p.diff(x_[i]);
+    for (const auto& [a, da] : derivs_) {
+      if (!p.has(a)) continue;
+      const ex& dai = da[i];
+      if (!dai.is_zero()) d += p.diff(GiNaC::ex_to<symbol>(a)) * dai;
+    }
+    return d;
+  }
+
+  // Reduction modulo the relations sin^2 + cos^2 = 1 and r^2 = h.
+  ex reduce(const ex& p) const {
+    ex q = p.expand();
+    for (const auto& [lead, rel] : relations_) q = GiNaC::rem(q, rel, GiNaC::ex_to<symbol>(lead));
+    return q.expand();
+  }
+
+  // Largest exponent allowed for a generator (sin-like generators: 1).
+  int max_power(const symbol& g, int degree) const {
+    for (const auto& [lead, rel] : relations_)
+      if (lead == g) return 1;
+    return degree;
+  }
+
+ private:
+  bool depends(const ex& e) const {
+    for (const auto& v : x_)
+      if (e.has(v)) return true;
+    return false;
+  }
+
+  void add_atom(const ex& f, const symbol& s) {
+    forward_[f] = s;
+    backward_[s] = f;
+    gens_.push_back(s);
+  }
+
+  void collect(const ex& e) {
+    if (!ok_) return;
+    if (GiNaC::is_a<GiNaC::function>(e) && depends(e)) {
+      const std::string n = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      const ex g = e.op(0);
+      collect(g);
+      if (forward_.count(e)) return;
+      if (n == "sin" || n == "cos") {
+        ex s = GiNaC::sin(g), c = GiNaC::cos(g);
+        if (forward_.count(s)) return;
+        symbol ss("s_" + std::to_string(gens_.size())), cs("c_" + std::to_string(gens_.size()));
+        add_atom(s, ss);
+        add_atom(c, cs);
+        pending_.push_back({ss, {cs, g, 1}});
+        pending_.push_back({cs, {ss, g, -1}});
+        relations_.push_back({ss, ss * ss + cs * cs - 1});
+        return;
+      }
+      if (n == "exp") {
+        symbol es("e_" + std::to_string(gens_.size()));
+        add_atom(e, es);
+        pending_.push_back({es, {es, g, 0}});
+        return;
+      }
+      if (n == "log") {
+        symbol ls("l_" + std::to_string(gens_.size()));
+        add_atom(e, ls);
+        pending_.push_back({ls, {ex(0), g, 2}});
+        return;
+      }
+      ok_ = false;
+      return;
+    }
+    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+        !GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer() && depends(e.op(0))) {
+      const GiNaC::numeric& k = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+      collect(e.op(0));
+      if (k.denom() != 2) {
+        ok_ = false;
+        return;
+      }
+      ex root = GiNaC::sqrt(e.op(0));
+      if (!forward_.count(root)) {
+        symbol rs("r_" + std::to_string(gens_.size()));
+        add_atom(root, rs);
+        pending_.push_back({rs, {rs, e.op(0), 3}});
+        relations_.push_back({rs, rs * rs - e.op(0)});
+      }
+      // e = root^(2k) becomes a power of the root symbol
+      forward_[e] = GiNaC::pow(forward_.at(root), k * 2);
+      return;
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) collect(e.op(i));
+  }
+
+  // Derivatives of the atoms, once all are known.
+  void finish() {
+    for (auto& [a, rule] : pending_) {
+      auto& [other, g, kind] = rule;
+      std::vector<ex> da(x_.size());
+      for (std::size_t i = 0; i < x_.size(); ++i) {
+        ex gi = g.diff(x_[i]).subs(forward_, GiNaC::subs_options::no_pattern);
+        switch (kind) {
+          case 1: da[i] = other * gi; break;        // d sin = cos dg
+          case -1: da[i] = -other * gi; break;      // d cos = -sin dg
+          case 0: da[i] = other * gi; break;        // d exp = exp dg
+          case 2: da[i] = gi / g.subs(forward_, GiNaC::subs_options::no_pattern); break;  // d log
+          case 3: da[i] = gi / (2 * other); break;  // d sqrt
+        }
+      }
+      derivs_[a] = da;
+    }
+    pending_.clear();
+  }
+
+  std::vector<symbol> x_;
+  std::vector<symbol> gens_;
+  GiNaC::exmap forward_, backward_;
+  std::vector<std::pair<ex, std::tuple<ex, ex, int>>> pending_;
+  std::map<ex, std::vector<ex>, GiNaC::ex_is_less> derivs_;
+  std::vector<std::pair<ex, ex>> relations_;  // (leading symbol, relation)
+  bool ok_ = true;
+};
+
+// Monomials of total degree <= d in the generators.
+std::vector<ex> monomials(const AtomSpace& space, int d) {
+  std::vector<ex> out = {1};
+  for (const auto& g : space.generators()) {
+    int maxp = space.max_power(g, d);
+    std::vector<ex> next;
+    for (const auto& m : out) {
+      for (int p = 0; p <= maxp; ++p) next.push_back(m * GiNaC::pow(g, p));
+    }
+    out.clear();
+    for (const auto& m : next) {
+      int total = 0;
+      for (const auto& h : space.generators()) total += m.degree(h);
+      if (total <= d) out.push_back(m);
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [&](const ex& a, const ex& b) {
+    int da = 0, db = 0;
+    for (const auto& h : space.generators()) {
+      da += a.degree(h);
+      db += b.degree(h);
+    }
+    return da < db;
+  });
+  return out;
+}
+
+// Coefficients of the monomials in the generators: monomial -> coefficient.
+void collect_monomials(const ex& p, const std::vector<symbol>& gens,
+                       std::map<ex, ex, GiNaC::ex_is_less>& out, const ex& weight) {
+  ex e = p.expand();
+  auto one = [&](const ex& t) {
+    ex mono = 1, coeff = 1;
+    if (GiNaC::is_a<GiNaC::mul>(t)) {
+      for (std::size_t i = 0; i < t.nops(); ++i) {
+        bool g = false;
+        for (const auto& s : gens)
+          if (t.op(i).has(s)) g = true;
+        (g ? mono : coeff) *= t.op(i);
+      }
+    } else {
+      bool g = false;
+      for (const auto& s : gens)
+        if (t.has(s)) g = true;
+      (g ? mono : coeff) *= t;
+    }
+    out[mono] += coeff * weight;
+  };
+  if (GiNaC::is_a<GiNaC::add>(e))
+    for (std::size_t i = 0; i < e.nops(); ++i) one(e.op(i));
+  else if (!e.is_zero())
+    one(e);
+}
+
+// Solves sum_k c_k L_a b_k = f_a; returns u with free c's (or nullopt if inconsistent).
+std::optional<std::pair<ex, GiNaC::lst>> solve(const std::vector<Operator>& ops,
+                                              const std::vector<ex>& rhs,
+                                              const std::vector<symbol>& x, int degree,
+                                              const Deadline& deadline, bool homogeneous) {
+  std::vector<ex> all;
+  for (const auto& op : ops)
+    for (const auto& c : op.coefficients) all.push_back(c);
+  for (const auto& r : rhs) all.push_back(r);
+  AtomSpace space(x, all);
+  if (!space.ok()) return std::nullopt;
+  std::vector<std::vector<ex>> P(ops.size());
+  std::vector<ex> F(ops.size());
+  for (std::size_t a = 0; a < ops.size(); ++a) {
+    for (const auto& c : ops[a].coefficients) {
+      ex t = space.to_atoms(c);
+      if (!space.supported(t)) return std::nullopt;
+      P[a].push_back(t);
+    }
+    F[a] = homogeneous ? ex(0) : space.to_atoms(rhs[a]);
+    if (!space.supported(F[a])) return std::nullopt;
+  }
+  std::vector<ex> basis = monomials(space, degree);
+  if (basis.size() > kMaxBasis) return std::nullopt;
+  GiNaC::lst cs;
+  std::vector<symbol> csyms;
+  for (std::size_t k = 0; k < basis.size(); ++k) {
+    symbol c("c_" + std::to_string(k));
+    cs.append(c);
+    csyms.push_back(c);
+  }
+  GiNaC::lst eqs;
+  for (std::size_t a = 0; a < ops.size(); ++a) {
+    deadline.check();
+    // L b_k for every k, over a common denominator.
+    std::vector<ex> num(basis.size()), den(basis.size());
+    ex l = 1;
+    for (std::size_t k = 0; k < basis.size(); ++k) {
+      ex Lb = 0;
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (!P[a][i].is_zero()) Lb += P[a][i] * space.diff(basis[k], i);
+      ex nd = GiNaC::normal(Lb).numer_denom();
+      num[k] = nd.op(0);
+      den[k] = nd.op(1);
+      if (!num[k].is_zero()) l = GiNaC::lcm(l, den[k]);
+    }
+    ex fnd = GiNaC::normal(F[a]).numer_denom();
+    if (!fnd.op(0).is_zero()) l = GiNaC::lcm(l, fnd.op(1));
+    std::map<ex, ex, GiNaC::ex_is_less> rows;
+    for (std::size_t k = 0; k < basis.size(); ++k) {
+      if (num[k].is_zero()) continue;
+      ex q;
+      ex scaled = GiNaC::divide(l, den[k], q) ? num[k] * q : GiNaC::normal(num[k] * l / den[k]);
+      collect_monomials(space.reduce(scaled), space.generators(), rows, csyms[k]);
+    }
+    if (!fnd.op(0).is_zero()) {
+      ex q;
+      ex scaled = GiNaC::divide(l, fnd.op(1), q) ? fnd.op(0) * q : GiNaC::normal(fnd.op(0) * l / fnd.op(1));
+      collect_monomials(space.reduce(scaled), space.generators(), rows, -1);
+    }
+    for (const auto& [m, c] : rows) {
+      ex cc = c.expand();
+      if (!cc.is_zero()) eqs.append(cc == 0);
+    }
+  }
+  deadline.check();
+  ex sol;
+  if (eqs.nops() == 0) {
+    sol = GiNaC::lst{};
+  } else {
+    try {
+      sol = GiNaC::lsolve(eqs, cs);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+    if (sol.nops() == 0) return std::nullopt;  // inconsistent
+  }
+  ex u = 0;
+  for (std::size_t k = 0; k < basis.size(); ++k) u += csyms[k] * basis[k];
+  u = u.subs(sol, GiNaC::subs_options::no_pattern);
+  GiNaC::lst free;
+  for (const auto& c : csyms)
+    if (u.has(c)) free.append(c);
+  return std::make_pair(space.from_atoms(u), free);
+}
+
+}  // namespace
+
+GiNaC::ex expand_trig(const GiNaC::ex& e) {
+  TrigExpander t;
+  return t(e);
+}
+
+std::vector<GiNaC::ex> ansatz_invariants(const std::vector<Operator>& ops,
+                                         const std::vector<GiNaC::symbol>& x, int degree,
+                                         const Deadline& deadline) {
+  std::vector<ex> out;
+  auto r = solve(ops, std::vector<ex>(ops.size(), 0), x, degree, deadline, true);
+  if (!r) return out;
+  const auto& [u, free] = *r;
+  for (const auto& c : free) {
+    GiNaC::exmap zero;
+    for (const auto& d : free) zero[d] = d == c ? 1 : 0;
+    ex phi = GiNaC::normal(u.subs(zero, GiNaC::subs_options::no_pattern));
+    bool depends = false;
+    for (const auto& v : x)
+      if (phi.has(v)) depends = true;
+    if (depends) out.push_back(phi);
+  }
+  return out;
+}
+
+std::optional<GiNaC::ex> ansatz_particular(const std::vector<Operator>& ops,
+                                           const std::vector<GiNaC::ex>& rhs,
+                                           const std::vector<GiNaC::symbol>& x, int degree,
+                                           const Deadline& deadline) {
+  auto r = solve(ops, rhs, x, degree, deadline, false);
+  if (!r) return std::nullopt;
+  GiNaC::exmap zero;
+  for (const auto& c : r->second) zero[c] = 0;
+  return GiNaC::normal(r->first.subs(zero, GiNaC::subs_options::no_pattern));
+}
+
+}  // namespace idapbc::integrals

@@ -1,0 +1,248 @@
+// Common invariants of vector fields (see first_integrals.hpp).
+#include "idapbc/integrals/first_integrals.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "idapbc/expr/algebra.hpp"
+#include "idapbc/integrals/ode.hpp"
+
+namespace idapbc::integrals {
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::symbol;
+
+// Numeric rank of rows of expressions evaluated at a few random points.
+std::size_t numeric_rank(const std::vector<std::vector<ex>>& rows, const std::vector<symbol>& x) {
+  if (rows.empty()) return 0;
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> pick(0.3, 1.7);
+  std::size_t best = 0;
+  GiNaC::exset syms;
+  for (const auto& r : rows)
+    for (const auto& e : r) {
+      for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it)) syms.insert(*it);
+    }
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    GiNaC::exmap point;
+    for (const auto& s : syms) point[s] = GiNaC::numeric(std::round(pick(rng) * 1e6) / 1e6);
+    std::vector<std::vector<double>> m;
+    bool ok = true;
+    for (const auto& r : rows) {
+      std::vector<double> row;
+      for (const auto& e : r) {
+        auto v = expr::evaluate(e, point);
+        if (!v || !std::isfinite(*v)) {
+          ok = false;
+          break;
+        }
+        row.push_back(*v);
+      }
+      if (!ok) break;
+      m.push_back(row);
+    }
+    if (!ok) continue;
+    // Gaussian elimination with partial pivoting.
+    std::size_t rank = 0, cols = m[0].size();
+    double scale = 0;
+    for (const auto& r : m)
+      for (double v : r) scale = std::max(scale, std::abs(v));
+    double tol = 1e-9 * std::max(1.0, scale);
+    for (std::size_t c = 0; c < cols && rank < m.size(); ++c) {
+      std::size_t piv = rank;
+      for (std::size_t i = rank; i < m.size(); ++i)
+        if (std::abs(m[i][c]) > std::abs(m[piv][c])) piv = i;
+      if (std::abs(m[piv][c]) < tol) continue;
+      std::swap(m[piv], m[rank]);
+      for (std::size_t i = rank + 1; i < m.size(); ++i) {
+        double f = m[i][c] / m[rank][c];
+        for (std::size_t j = c; j < cols; ++j) m[i][j] -= f * m[rank][j];
+      }
+      ++rank;
+    }
+    best = std::max(best, rank);
+  }
+  (void)x;
+  return best;
+}
+
+bool is_common(const ex& phi, const std::vector<Operator>& ops, const std::vector<symbol>& x) {
+  for (const auto& op : ops)
+    if (!expr::vanishes(apply(op, phi, x))) return false;
+  return true;
+}
+
+class Collector {
+ public:
+  Collector(const std::vector<Operator>& ops, const std::vector<symbol>& x, std::size_t wanted)
+      : ops_(ops), x_(x), wanted_(wanted) {}
+
+  bool done() const { return found_.size() >= wanted_; }
+  const std::vector<Invariant>& found() const { return found_; }
+
+  // Adds phi if it is a common invariant independent of those found.
+  bool offer(const ex& phi, const std::string& method, std::vector<ex> multipliers = {}) {
+    if (done()) return false;
+    bool depends = false;
+    for (const auto& v : x_)
+      if (phi.has(v)) depends = true;
+    if (!depends || !is_common(phi, ops_, x_)) return false;
+    std::vector<ex> fs;
+    for (const auto& f : found_) fs.push_back(f.value);
+    fs.push_back(phi);
+    if (jacobian_rank(fs, x_) < fs.size()) return false;
+    if (multipliers.empty())
+      for (const auto& v : x_) multipliers.push_back(phi.diff(v));
+    found_.push_back({phi, method, std::move(multipliers)});
+    return true;
+  }
+
+ private:
+  const std::vector<Operator>& ops_;
+  const std::vector<symbol>& x_;
+  std::size_t wanted_;
+  std::vector<Invariant> found_;
+};
+
+// Invariants of a single field from closed pairs; `constants` are the
+// variables with zero coefficient.
+std::vector<Invariant> pair_integrals(const Operator& op, const std::vector<symbol>& x,
+                                      const Deadline& deadline) {
+  std::vector<Invariant> out;
+  const std::size_t n = x.size();
+  std::vector<symbol> constants;
+  for (std::size_t k = 0; k < n; ++k)
+    if (op.coefficients[k].is_zero()) {
+      constants.push_back(x[k]);
+      std::vector<ex> lam(n, 0);
+      lam[k] = 1;
+      out.push_back({x[k], "zero coefficient", lam});
+    }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (op.coefficients[i].is_zero()) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || op.coefficients[j].is_zero()) continue;
+      deadline.check();
+      ex F = GiNaC::normal(op.coefficients[j] / op.coefficients[i]);
+      bool closed = true;
+      for (std::size_t k = 0; k < n; ++k)
+        if (k != i && k != j && F.has(x[k]) &&
+            std::find(constants.begin(), constants.end(), x[k]) == constants.end())
+          closed = false;
+      if (!closed) continue;
+      auto r = ode_first_integral(op.coefficients[i], op.coefficients[j], x[i], x[j]);
+      if (!r) continue;
+      std::vector<ex> lam(n, 0);  // the ratio dx_i/P_i = dx_j/P_j as P_j dx_i - P_i dx_j = 0
+      lam[i] = op.coefficients[j];
+      lam[j] = -op.coefficients[i];
+      out.push_back({r->value, "closed pair (" + x[i].get_name() + ", " + x[j].get_name() +
+                                   "): " + r->method, lam});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+GiNaC::ex apply(const Operator& op, const GiNaC::ex& phi, const std::vector<GiNaC::symbol>& x) {
+  ex r = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!op.coefficients[i].is_zero()) r += op.coefficients[i] * phi.diff(x[i]);
+  return r;
+}
+
+std::size_t jacobian_rank(const std::vector<GiNaC::ex>& fs, const std::vector<GiNaC::symbol>& x) {
+  std::vector<std::vector<ex>> rows;
+  for (const auto& f : fs) {
+    std::vector<ex> r;
+    for (const auto& v : x) r.push_back(f.diff(v));
+    rows.push_back(r);
+  }
+  return numeric_rank(rows, x);
+}
+
+std::size_t field_rank(const std::vector<Operator>& ops, const std::vector<GiNaC::symbol>& x) {
+  std::vector<std::vector<ex>> rows;
+  for (const auto& op : ops) rows.push_back(op.coefficients);
+  return numeric_rank(rows, x);
+}
+
+std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
+                                       const std::vector<GiNaC::symbol>& x, std::size_t wanted,
+                                       const Deadline& deadline) {
+  Collector col(ops, x, wanted);
+  if (wanted == 0) return {};
+  // 1-2. Zero coefficients and closed pairs, field by field.
+  std::vector<std::vector<Invariant>> per_op;
+  for (const auto& op : ops) {
+    per_op.push_back(pair_integrals(op, x, deadline));
+    for (const auto& inv : per_op.back()) col.offer(inv.value, inv.method, inv.multipliers);
+    if (col.done()) return col.found();
+  }
+  // 3. Constant coefficients after a complete set of one field.
+  for (std::size_t a = 0; a < ops.size() && ops.size() > 1; ++a) {
+    std::vector<ex> psi;
+    for (const auto& inv : per_op[a]) {
+      std::vector<ex> t = psi;
+      t.push_back(inv.value);
+      if (jacobian_rank(t, x) == t.size()) psi.push_back(inv.value);
+    }
+    if (psi.size() + 1 < x.size()) continue;
+    // C(b, k) = X_b psi_k, all constant?
+    std::vector<std::vector<ex>> C;
+    bool constant = true;
+    for (std::size_t b = 0; b < ops.size() && constant; ++b) {
+      if (b == a) continue;
+      std::vector<ex> row;
+      for (const auto& p : psi) {
+        ex v = GiNaC::normal(apply(ops[b], p, x));
+        for (const auto& s : x)
+          if (v.has(s)) constant = false;
+        row.push_back(v);
+      }
+      C.push_back(row);
+    }
+    if (!constant) continue;
+    GiNaC::matrix M(static_cast<unsigned>(C.size()), static_cast<unsigned>(psi.size()));
+    for (unsigned r = 0; r < C.size(); ++r)
+      for (unsigned k = 0; k < psi.size(); ++k) M(r, k) = C[r][k];
+    // Null space of M by elimination on symbols.
+    GiNaC::lst vars, eqs;
+    std::vector<symbol> v;
+    for (std::size_t k = 0; k < psi.size(); ++k) {
+      v.emplace_back("v_" + std::to_string(k));
+      vars.append(v.back());
+    }
+    for (unsigned r = 0; r < M.rows(); ++r) {
+      ex e = 0;
+      for (unsigned k = 0; k < M.cols(); ++k) e += M(r, k) * v[k];
+      eqs.append(e == 0);
+    }
+    ex sol = GiNaC::lsolve(eqs, vars);
+    if (sol.nops() == 0) continue;
+    ex combo = 0;
+    for (std::size_t k = 0; k < psi.size(); ++k) combo += v[k] * psi[k];
+    combo = combo.subs(sol);
+    for (const auto& f : v) {
+      if (!combo.has(f)) continue;
+      GiNaC::exmap pick;
+      for (const auto& g : v) pick[g] = g == f ? 1 : 0;
+      col.offer(GiNaC::normal(combo.subs(pick)), "reduction to constant coefficients");
+    }
+    if (col.done()) return col.found();
+  }
+  // 4. Undetermined coefficients.
+  for (int d = 1; d <= 4 && !col.done(); ++d) {
+    deadline.check();
+    for (const auto& phi : ansatz_invariants(ops, x, d, deadline)) {
+      col.offer(phi, "undetermined coefficients, degree " + std::to_string(d));
+      if (col.done()) break;
+    }
+  }
+  return col.found();
+}
+
+}  // namespace idapbc::integrals

@@ -1,0 +1,137 @@
+// First integrals of dy/dx = Py/Px (see ode.hpp).
+#include "idapbc/integrals/ode.hpp"
+
+#include <functional>
+
+#include "idapbc/expr/algebra.hpp"
+#include "idapbc/integrals/quadrature.hpp"
+
+namespace idapbc::integrals {
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::symbol;
+
+bool annihilates(const ex& phi, const ex& Px, const ex& Py, const symbol& x, const symbol& y) {
+  if (!phi.has(x) && !phi.has(y)) return false;
+  return expr::vanishes(Px * phi.diff(x) + Py * phi.diff(y));
+}
+
+// F = f(x) g(y): phi = int dy/g - int f dx.
+std::optional<ex> separable(const ex& F, const symbol& x, const symbol& y) {
+  ex fac = GiNaC::factor(GiNaC::normal(F));
+  ex fx = 1, gy = 1;
+  auto take = [&](const ex& t) {
+    bool hx = t.has(x), hy = t.has(y);
+    if (hx && hy) return false;
+    (hy ? gy : fx) *= t;
+    return true;
+  };
+  if (GiNaC::is_a<GiNaC::mul>(fac)) {
+    for (std::size_t i = 0; i < fac.nops(); ++i)
+      if (!take(fac.op(i))) return std::nullopt;
+  } else if (!take(fac)) {
+    return std::nullopt;
+  }
+  auto a = integrate(GiNaC::normal(1 / gy), y);
+  auto b = integrate(fx, x);
+  if (!a || !b) return std::nullopt;
+  return *a - *b;
+}
+
+// F = a(x) y + b(x): phi = y mu - int b mu dx, mu = exp(-int a dx).
+std::optional<ex> linear(const ex& F, const symbol& x, const symbol& y) {
+  ex Fn = GiNaC::normal(F);
+  ex a = GiNaC::normal(Fn.diff(y));
+  if (a.has(y)) return std::nullopt;
+  ex b = GiNaC::normal(Fn - a * y);
+  if (b.has(y)) return std::nullopt;
+  auto ia = integrate(a, x);
+  if (!ia) return std::nullopt;
+  ex mu = GiNaC::exp(-*ia);
+  auto ib = integrate(GiNaC::normal(b * mu), x);
+  if (!ib) {
+    ib = integrate((b * mu).expand(), x);
+    if (!ib) return std::nullopt;
+  }
+  return y * mu - *ib;
+}
+
+// M dx + N dy = 0 exact: phi = int M dx + int (N - d/dy int M dx) dy.
+std::optional<ex> exact(const ex& M, const ex& N, const symbol& x, const symbol& y) {
+  if (!expr::vanishes(M.diff(y) - N.diff(x))) return std::nullopt;
+  auto im = integrate(M, x);
+  if (!im) return std::nullopt;
+  ex rest = GiNaC::normal(N - im->diff(y));
+  if (rest.has(x)) return std::nullopt;
+  auto ir = integrate(rest, y);
+  if (!ir) return std::nullopt;
+  return *im + *ir;
+}
+
+std::optional<ex> integrating_factor(const ex& M, const ex& N, const symbol& x, const symbol& y) {
+  ex d = M.diff(y) - N.diff(x);
+  if (!N.is_zero()) {
+    ex r = GiNaC::normal(d / N);
+    if (!r.has(y)) {
+      if (auto ir = integrate(r, x)) {
+        ex mu = GiNaC::exp(*ir);
+        if (auto e = exact(GiNaC::normal(mu * M), GiNaC::normal(mu * N), x, y)) return e;
+      }
+    }
+  }
+  if (!M.is_zero()) {
+    ex r = GiNaC::normal(-d / M);
+    if (!r.has(x)) {
+      if (auto ir = integrate(r, y)) {
+        ex mu = GiNaC::exp(*ir);
+        if (auto e = exact(GiNaC::normal(mu * M), GiNaC::normal(mu * N), x, y)) return e;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// F(t x, t y) = F(x, y): with y = v x, log x - int dv/(F(1, v) - v).
+std::optional<ex> homogeneous(const ex& F, const symbol& x, const symbol& y) {
+  symbol t("t_h"), v("v_h");
+  if (!expr::vanishes(F.subs(GiNaC::lst{x == t * x, y == t * y}) - F)) return std::nullopt;
+  ex g = GiNaC::normal(F.subs(GiNaC::lst{x == 1, y == v}) - v);
+  if (g.is_zero()) return std::nullopt;
+  auto iv = integrate(GiNaC::normal(1 / g), v);
+  if (!iv) return std::nullopt;
+  return GiNaC::log(x) - iv->subs(v == y / x);
+}
+
+}  // namespace
+
+std::optional<OdeIntegral> ode_first_integral(const GiNaC::ex& Px, const GiNaC::ex& Py,
+                                              const GiNaC::symbol& x, const GiNaC::symbol& y) {
+  try {
+    if (Py.is_zero()) return OdeIntegral{y, "zero coefficient"};
+    if (Px.is_zero()) return OdeIntegral{x, "zero coefficient"};
+    const ex F = GiNaC::normal(Py / Px);
+    const ex M = -Py, N = Px;  // Px dy - Py dx = 0
+    struct Try {
+      const char* name;
+      std::function<std::optional<ex>()> f;
+    };
+    const Try tries[] = {
+        {"separable", [&] { return separable(F, x, y); }},
+        {"linear", [&] { return linear(F, x, y); }},
+        {"linear", [&] { return linear(GiNaC::normal(1 / F), y, x); }},
+        {"exact", [&] { return exact(M, N, x, y); }},
+        {"integrating factor", [&] { return integrating_factor(M, N, x, y); }},
+        {"homogeneous", [&] { return homogeneous(F, x, y); }},
+    };
+    for (const auto& t : tries) {
+      auto r = t.f();
+      if (r && annihilates(*r, Px, Py, x, y)) return OdeIntegral{*r, t.name};
+    }
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+}  // namespace idapbc::integrals

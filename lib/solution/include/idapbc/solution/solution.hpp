@@ -1,0 +1,59 @@
+// The solution stage: the matching PDEs solved and verified.
+//
+// For the PDEs X_a u = f_a of one unknown: the Lie closure of the X_a
+// (brackets added until the span stops growing; the number of invariants
+// is n minus its rank), the compatibility of the right-hand sides
+// ([X_i, X_j] = sum c_k X_k requires X_i f_j - X_j f_i = sum c_k f_k, else
+// `incompatible` with that obstruction), the common invariants, a
+// particular solution, and u = Phi(invariants) + particular. Quasi-linear
+// equations (P, R depending on u) get n first integrals in (x, u) and the
+// implicit solution Phi(...) = 0. Every invariant and particular solution
+// is substituted back into every PDE (METHOD.md, "Verifying an answer").
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "idapbc/core/deadline.hpp"
+#include "idapbc/expr/print.hpp"
+#include "idapbc/integrals/first_integrals.hpp"
+#include "idapbc/pfaffian/pfaffian.hpp"
+
+namespace idapbc::solution {
+
+struct Solved {
+  std::string status;  // solved, partial, incompatible, unsolved
+  std::string reason;  // why not solved, for people
+  GiNaC::symbol unknown;
+  std::vector<GiNaC::symbol> variables;  // of the invariants: x, or (x, u) if implicit
+  bool implicit = false;
+  std::size_t closure_rank = 0;
+  std::size_t expected_invariants = 0;
+  std::vector<integrals::Invariant> invariants;
+  std::optional<GiNaC::ex> particular;
+  std::string particular_method;
+  std::optional<GiNaC::ex> obstruction;
+  bool verified = false;
+  std::string verified_by;  // symbolic or numeric
+  bool timed_out = false;
+};
+
+struct Solution {
+  pfaffian::Pfaffian pfaffian;  // with the combinations used filled in
+  std::vector<Solved> solutions;
+  double milliseconds = 0;
+  bool timed_out() const;
+  // solved only if every solution is solved and verified.
+  std::string status() const;
+};
+
+Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline);
+
+// The general solution as text: "Phi(phi_1, ...) + particular" or
+// "Phi(phi_1, ...) = 0" (implicit).
+std::string general_solution(const Solved& s, expr::Style style = expr::Style::input);
+
+}  // namespace idapbc::solution

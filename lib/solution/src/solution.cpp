@@ -1,0 +1,356 @@
+// Solving and verifying the PDEs of one unknown (see solution.hpp).
+#include "idapbc/solution/solution.hpp"
+
+#include <chrono>
+
+#include "idapbc/expr/algebra.hpp"
+#include "idapbc/integrals/quadrature.hpp"
+
+namespace idapbc::solution {
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::symbol;
+using integrals::Operator;
+
+constexpr std::size_t kMaxClosure = 12;
+
+Operator bracket(const Operator& X, const Operator& Y, const std::vector<symbol>& x) {
+  Operator B;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    B.coefficients.push_back(GiNaC::normal(integrals::apply(X, Y.coefficients[k], x) -
+                                           integrals::apply(Y, X.coefficients[k], x)));
+  return B;
+}
+
+bool is_zero_field(const Operator& X) {
+  for (const auto& c : X.coefficients)
+    if (!expr::vanishes(c)) return false;
+  return true;
+}
+
+// c with sum_k c_k L_k = B, if B is in the span of the L_k.
+std::optional<std::vector<ex>> in_span(const std::vector<Operator>& L, const Operator& B) {
+  GiNaC::lst cs, eqs;
+  std::vector<symbol> c;
+  for (std::size_t k = 0; k < L.size(); ++k) {
+    c.emplace_back("k_" + std::to_string(k));
+    cs.append(c.back());
+  }
+  for (std::size_t i = 0; i < B.coefficients.size(); ++i) {
+    ex e = -B.coefficients[i];
+    for (std::size_t k = 0; k < L.size(); ++k) e += c[k] * L[k].coefficients[i];
+    eqs.append(e == 0);
+  }
+  ex sol;
+  try {
+    sol = GiNaC::lsolve(eqs, cs);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (sol.nops() == 0) return std::nullopt;
+  std::vector<ex> out;
+  for (std::size_t k = 0; k < L.size(); ++k) {
+    GiNaC::exmap zero;
+    for (const auto& s : c) zero[s] = 0;
+    out.push_back(GiNaC::normal(ex(c[k]).subs(sol).subs(zero)));
+  }
+  return out;
+}
+
+struct Checker {
+  std::vector<Operator> ops;
+  std::vector<ex> rhs;
+  std::vector<symbol> x;
+  std::string evidence = "symbolic";
+
+  bool holds(const ex& u, bool homogeneous) {
+    for (std::size_t a = 0; a < ops.size(); ++a) {
+      ex r = integrals::apply(ops[a], u, x) - (homogeneous ? ex(0) : rhs[a]);
+      std::string ev = expr::zero_evidence(r);
+      if (ev.empty()) return false;
+      if (ev == "numeric") evidence = "numeric";
+    }
+    return true;
+  }
+};
+
+bool has_unknown_functions(const matching::Pde& p) {
+  for (const auto& c : p.coefficients)
+    if (!expr::unknown_function_calls(c).empty()) return true;
+  return !expr::unknown_function_calls(p.rhs).empty();
+}
+
+// u_p = int f_a/P_a[i] dx_i when that integrand is constant along X_a except in x_i.
+std::optional<std::pair<ex, std::string>> direct_particular(Checker& chk) {
+  for (std::size_t a = 0; a < chk.ops.size(); ++a) {
+    const auto& P = chk.ops[a].coefficients;
+    for (std::size_t i = 0; i < chk.x.size(); ++i) {
+      if (P[i].is_zero()) continue;
+      ex q = GiNaC::normal(chk.rhs[a] / P[i]);
+      bool closed = true;
+      for (std::size_t k = 0; k < chk.x.size(); ++k)
+        if (k != i && !P[k].is_zero() && q.has(chk.x[k])) closed = false;
+      if (!closed) continue;
+      auto u = integrals::integrate(q, chk.x[i]);
+      if (u && chk.holds(*u, false))
+        return std::make_pair(*u, "direct integration of d" + chk.x[i].get_name() + "/P = du/R");
+    }
+  }
+  return std::nullopt;
+}
+
+// An invariant in a tidy form: denominators and constant factors removed,
+// common factors collected, no leading minus.
+ex tidy(const ex& phi, const std::vector<symbol>& x) {
+  auto has_var = [&](const ex& e) {
+    for (const auto& v : x)
+      if (e.has(v)) return true;
+    return false;
+  };
+  ex n = GiNaC::normal(phi);
+  ex nd = n.numer_denom();
+  if (has_var(nd.op(1))) return n;
+  ex p = nd.op(0).expand();
+  ex g = 0;
+  auto coeff_of = [&](const ex& t) {
+    ex c = 1;
+    if (GiNaC::is_a<GiNaC::mul>(t)) {
+      for (std::size_t i = 0; i < t.nops(); ++i)
+        if (!has_var(t.op(i))) c *= t.op(i);
+    } else if (!has_var(t)) {
+      c = t;
+    }
+    return c;
+  };
+  if (GiNaC::is_a<GiNaC::add>(p))
+    for (std::size_t i = 0; i < p.nops(); ++i) g = g.is_zero() ? coeff_of(p.op(i)) : GiNaC::gcd(g, coeff_of(p.op(i)));
+  else
+    g = coeff_of(p);
+  if (!g.is_zero() && !has_var(g)) p = GiNaC::normal(p / g);
+  p = GiNaC::collect_common_factors(p);
+  if (expr::leading_minus(p)) p = -p;
+  return p;
+}
+
+Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& deadline,
+                 std::vector<pfaffian::System>& systems) {
+  Solved s;
+  const matching::Pde& first = *pdes[0];
+  s.unknown = first.unknown;
+  std::vector<symbol> x = first.variables;
+  for (const auto* p : pdes) {
+    if (has_unknown_functions(*p)) {
+      s.status = "unsolved";
+      s.reason = "the coefficients contain unknown functions; solve for them first "
+                 "(kinetic-energy matching)";
+      s.variables = x;
+      return s;
+    }
+    for (const auto& c : p->coefficients)
+      if (c.has(s.unknown)) s.implicit = true;
+    if (p->rhs.has(s.unknown)) s.implicit = true;
+  }
+  Checker chk;
+  if (s.implicit) {
+    x.push_back(s.unknown);
+    for (const auto* p : pdes) {
+      Operator op{p->coefficients};
+      op.coefficients.push_back(p->rhs);
+      chk.ops.push_back(op);
+      chk.rhs.push_back(0);
+    }
+  } else {
+    for (const auto* p : pdes) {
+      chk.ops.push_back(Operator{p->coefficients});
+      chk.rhs.push_back(p->rhs);
+    }
+  }
+  chk.x = x;
+  s.variables = x;
+
+  // Rows 0 = f.
+  for (std::size_t a = 0; a < chk.ops.size(); ++a)
+    if (is_zero_field(chk.ops[a]) && !expr::vanishes(chk.rhs[a])) {
+      s.status = "incompatible";
+      s.obstruction = GiNaC::normal(chk.rhs[a]);
+      s.reason = "a matching equation reduces to 0 = obstruction";
+      return s;
+    }
+
+  // Lie closure and compatibility.
+  std::vector<Operator> L = chk.ops;
+  std::vector<ex> f = chk.rhs;
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    for (std::size_t j = i + 1; j < L.size(); ++j) {
+      deadline.check();
+      Operator B = bracket(L[i], L[j], x);
+      ex g = s.implicit ? ex(0)
+                        : GiNaC::normal(integrals::apply(L[i], f[j], x) - integrals::apply(L[j], f[i], x));
+      if (is_zero_field(B)) {
+        if (!expr::vanishes(g)) {
+          s.status = "incompatible";
+          s.obstruction = g;
+          s.reason = "the operators commute but X_i f_j - X_j f_i is not 0";
+          return s;
+        }
+        continue;
+      }
+      auto c = in_span(L, B);
+      if (c) {
+        ex obs = g;
+        for (std::size_t k = 0; k < L.size(); ++k) obs -= (*c)[k] * f[k];
+        obs = GiNaC::normal(obs);
+        if (!expr::vanishes(obs)) {
+          s.status = "incompatible";
+          s.obstruction = obs;
+          s.reason = "[X_i, X_j] = sum c_k X_k but X_i f_j - X_j f_i - sum c_k f_k is not 0";
+          return s;
+        }
+      } else if (L.size() < kMaxClosure) {
+        L.push_back(B);
+        f.push_back(g);
+      }
+    }
+  }
+  s.closure_rank = integrals::field_rank(L, x);
+  s.expected_invariants = x.size() - s.closure_rank;
+
+  // Invariants.
+  s.invariants = integrals::first_integrals(chk.ops, x, s.expected_invariants, deadline);
+  for (auto& inv : s.invariants) inv.value = tidy(inv.value, x);
+
+  // Particular solution.
+  bool homogeneous = true;
+  for (const auto& r : chk.rhs)
+    if (!expr::vanishes(r)) homogeneous = false;
+  if (!s.implicit) {
+    if (homogeneous) {
+      s.particular = ex(0);
+      s.particular_method = "homogeneous equations";
+    } else if (auto d = direct_particular(chk)) {
+      s.particular = d->first;
+      s.particular_method = d->second;
+    } else {
+      for (int deg = 1; deg <= 4 && !s.particular; ++deg) {
+        deadline.check();
+        auto u = integrals::ansatz_particular(chk.ops, chk.rhs, x, deg, deadline);
+        if (u && chk.holds(*u, false)) {
+          s.particular = *u;
+          s.particular_method = "undetermined coefficients, degree " + std::to_string(deg);
+        }
+      }
+    }
+  }
+
+  // Verification of everything returned.
+  bool all = true;
+  for (const auto& inv : s.invariants) all = all && chk.holds(inv.value, true);
+  if (s.particular) all = all && chk.holds(*s.particular, false);
+  s.verified = all;
+  s.verified_by = chk.evidence;
+
+  bool complete = s.invariants.size() == s.expected_invariants && (s.implicit || s.particular);
+  if (!all) {
+    s.status = "unsolved";
+    s.reason = "verification failed";
+    s.invariants.clear();
+    s.particular.reset();
+  } else if (complete) {
+    s.status = "solved";
+  } else if (!s.invariants.empty() || (s.particular && !homogeneous)) {
+    s.status = "partial";
+    s.reason = s.particular || s.implicit ? "not all invariants were found" : "no particular solution was found";
+    if (s.invariants.size() < s.expected_invariants && !(s.particular || s.implicit))
+      s.reason = "not all invariants and no particular solution were found";
+  } else {
+    s.status = "unsolved";
+    s.reason = "no first integral or particular solution was found";
+  }
+
+  // The Pfaffian combinations used.
+  if (!systems.empty()) {
+    for (const auto& inv : s.invariants) {
+      pfaffian::Combination c;
+      c.multipliers = inv.multipliers;
+      if (!s.implicit) c.multipliers.push_back(0);
+      c.use = "invariant " + expr::print(inv.value) + " (" + inv.method + ")";
+      if (c.multipliers.size() == 3) {
+        std::vector<symbol> v = first.variables;
+        v.push_back(first.unknown);
+        c.curl_test = pfaffian::curl_test(c.multipliers, v);
+      } else {
+        c.curl_test = GiNaC::ex();  // defined for three variables only
+      }
+      systems[0].combinations.push_back(c);
+    }
+    if (s.particular && !homogeneous) {
+      pfaffian::Combination c;
+      for (const auto& v : first.variables) c.multipliers.push_back(GiNaC::normal(s.particular->diff(v)));
+      c.multipliers.push_back(-1);
+      c.use = "particular (" + s.particular_method + ")";
+      if (c.multipliers.size() == 3) {
+        std::vector<symbol> v = first.variables;
+        v.push_back(first.unknown);
+        c.curl_test = pfaffian::curl_test(c.multipliers, v);
+      }
+      systems[0].combinations.push_back(c);
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+bool Solution::timed_out() const {
+  for (const auto& s : solutions)
+    if (s.timed_out) return true;
+  return false;
+}
+
+std::string Solution::status() const {
+  if (solutions.empty()) return "solved";
+  for (const char* st : {"incompatible", "unsolved", "partial"})
+    for (const auto& s : solutions)
+      if (s.status == st) return st;
+  return "solved";
+}
+
+Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline) {
+  auto t0 = std::chrono::steady_clock::now();
+  Solution out{p, {}, 0};
+  std::vector<const matching::Pde*> pdes;
+  for (const auto& e : p.matching.pdes) pdes.push_back(&e);
+  if (!pdes.empty()) {
+    try {
+      out.solutions.push_back(solve_one(pdes, deadline, out.pfaffian.systems));
+    } catch (const Timeout&) {
+      Solved s;
+      s.unknown = pdes[0]->unknown;
+      s.variables = pdes[0]->variables;
+      s.status = "unsolved";
+      s.reason = "time limit reached";
+      s.timed_out = true;
+      out.solutions.push_back(s);
+    }
+  }
+  out.milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+std::string general_solution(const Solved& s, expr::Style style) {
+  std::string args;
+  for (const auto& inv : s.invariants) args += (args.empty() ? "" : ", ") + expr::print(inv.value, style);
+  std::string phi = style == expr::Style::latex ? "\\Phi\\left(" + args + "\\right)" : "Phi(" + args + ")";
+  if (s.implicit) return phi + " = 0";
+  if (!s.particular) return phi + " + ?";
+  const ex& p = *s.particular;
+  if (s.invariants.empty()) return expr::print(p, style) + " + C";
+  if (p.is_zero()) return phi;
+  if (expr::leading_minus(p)) return phi + " - " + expr::print(-p, style);
+  return phi + " + " + expr::print(p, style);
+}
+
+}  // namespace idapbc::solution
