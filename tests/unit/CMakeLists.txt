@@ -6,6 +6,8 @@ add_executable(unit_tests
   model/test_model.cpp
   matching/test_matching.cpp
   pfaffian/test_pfaffian.cpp
+  integrals/test_quadrature.cpp integrals/test_ode.cpp integrals/test_ansatz.cpp
+  solution/test_solution.cpp
   emit/test_emit.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(unit_tests PRIVATE idapbc::pipeline GTest::gtest_main idapbc_warnings)

@@ -80,7 +80,8 @@ std::string solution_text(const solution::Solution& sol) {
       os << "  particular: " << to_string(*s.particular) << "    [" << s.particular_method << "]\n";
     if (s.obstruction) os << "  obstruction: " << to_string(*s.obstruction) << "\n";
     if (s.status == "solved" || s.status == "partial") {
-      os << "  general: " << s.unknown.get_name() << " = " << solution::general_solution(s) << "\n";
+      os << "  general: " << (s.implicit ? "" : s.unknown.get_name() + " = ")
+         << solution::general_solution(s) << "\n";
       os << "  verified: " << (s.verified ? "yes (" + s.verified_by + ")" : "no") << "\n";
     }
   }

@@ -1,0 +1,72 @@
+// Undetermined coefficients and the invariant collector.
+#include "helpers.hpp"
+#include "idapbc/integrals/first_integrals.hpp"
+
+using namespace idapbc;
+using GiNaC::ex;
+
+namespace {
+GiNaC::symbol x("x"), y("y"), z("z"), t("t"), k("k");
+integrals::Operator op(std::vector<ex> c) { return integrals::Operator{std::move(c)}; }
+}  // namespace
+
+TEST(Ansatz, RotationInvariantIsFound) {
+  auto inv = integrals::ansatz_invariants({op({y, -x, 0})}, {x, y, z}, 2, Deadline());
+  bool has_r2 = false;
+  for (const auto& p : inv)
+    if (expr::vanishes(p - (x * x + y * y)) || expr::vanishes(p + x * x + y * y)) has_r2 = true;
+  EXPECT_TRUE(has_r2);
+  for (const auto& p : inv) EXPECT_TRUE(expr::vanishes(y * p.diff(x) - x * p.diff(y))) << p;
+}
+
+TEST(Ansatz, TrigonometricAtoms) {
+  // X = sin(t) d/dx - cos(t) d/dy + ... : x cos t + y sin t is an invariant of d/dt - y d/dx + x d/dy? use
+  // X = cos(t) d/dx + sin(t) d/dy: invariant x sin t - y cos t, and t.
+  auto inv = integrals::ansatz_invariants({op({GiNaC::cos(t), GiNaC::sin(t), 0})}, {x, y, t}, 2, Deadline());
+  ASSERT_FALSE(inv.empty());
+  for (const auto& p : inv)
+    EXPECT_TRUE(expr::vanishes(GiNaC::cos(t) * p.diff(x) + GiNaC::sin(t) * p.diff(y))) << p;
+}
+
+TEST(Ansatz, ParticularWithParameters) {
+  // k u_x + (x + y) u_y = x y has a polynomial solution for generic k.
+  auto u = integrals::ansatz_particular({op({k, x + y})}, {x * y}, {x, y}, 3, Deadline());
+  if (u) EXPECT_TRUE(expr::vanishes(k * u->diff(x) + (x + y) * u->diff(y) - x * y)) << *u;
+  // u_x = x^2 at degree 3 must be found.
+  auto v = integrals::ansatz_particular({op({1, 0})}, {x * x}, {x, y}, 3, Deadline());
+  ASSERT_TRUE(v.has_value());
+  EXPECT_TRUE(expr::vanishes(v->diff(x) - x * x));
+}
+
+TEST(Ansatz, InconsistentGivesNothing) {
+  // u_x = 0 and u_x = 1 together have no solution.
+  EXPECT_FALSE(integrals::ansatz_particular({op({1, 0}), op({1, 0})}, {0, 1}, {x, y}, 2, Deadline()));
+}
+
+TEST(ExpandTrig, SumsAndMultiples) {
+  EXPECT_TRUE(expr::vanishes(integrals::expand_trig(GiNaC::sin(x + y)) -
+                             (GiNaC::sin(x) * GiNaC::cos(y) + GiNaC::cos(x) * GiNaC::sin(y))));
+  ex e = integrals::expand_trig(GiNaC::cos(2 * x));
+  EXPECT_FALSE(e.has(GiNaC::cos(2 * x)));
+  EXPECT_TRUE(expr::vanishes(e - GiNaC::cos(2 * x)));
+}
+
+TEST(FirstIntegrals, IndependentOnly) {
+  // d/dx + d/dy on (x, y, z): two invariants, y - x and z; never three.
+  auto inv = integrals::first_integrals({op({1, 1, 0})}, {x, y, z}, 2, Deadline());
+  ASSERT_EQ(inv.size(), 2u);
+  EXPECT_EQ(integrals::jacobian_rank({inv[0].value, inv[1].value}, {x, y, z}), 2u);
+}
+
+TEST(FirstIntegrals, ReductionToConstantCoefficients) {
+  // X1 = d/dy, X2 = x d/dx + b x d/dy - (1 + x) d/dz (MEMS-like): one common invariant.
+  GiNaC::symbol b("b");
+  auto inv = integrals::first_integrals({op({0, 1, 0}), op({x, b * x, -(1 + x)})}, {x, y, z}, 1, Deadline());
+  ASSERT_EQ(inv.size(), 1u);
+  EXPECT_FALSE(inv[0].value.has(y));
+}
+
+TEST(FirstIntegrals, RanksOfFields) {
+  EXPECT_EQ(integrals::field_rank({op({1, 0, 0}), op({0, 1, 0}), op({1, 1, 0})}, {x, y, z}), 2u);
+  EXPECT_EQ(integrals::jacobian_rank({x + y, 2 * x + 2 * y}, {x, y}), 1u);
+}
