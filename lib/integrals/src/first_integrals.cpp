@@ -107,8 +107,9 @@ class Collector {
   std::vector<Invariant> found_;
 };
 
-// Invariants of a single field from closed pairs; `constants` are the
-// variables with zero coefficient.
+// Invariants of a single field from closed pairs, then by reduction: an
+// invariant psi linear in a variable x_k gives x_k = (c - B)/A on its level
+// sets, which may close further pairs (Sneddon ch. 2, sec. 3).
 std::vector<Invariant> pair_integrals(const Operator& op, const std::vector<symbol>& x,
                                       const Deadline& deadline) {
   std::vector<Invariant> out;
@@ -121,6 +122,11 @@ std::vector<Invariant> pair_integrals(const Operator& op, const std::vector<symb
       lam[k] = 1;
       out.push_back({x[k], "zero coefficient", lam});
     }
+  auto is_constant = [&](const symbol& v) {
+    return std::find(constants.begin(), constants.end(), v) != constants.end();
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> open;  // pairs not closed
+  std::vector<ex> pair_found;
   for (std::size_t i = 0; i < n; ++i) {
     if (op.coefficients[i].is_zero()) continue;
     for (std::size_t j = 0; j < n; ++j) {
@@ -129,10 +135,11 @@ std::vector<Invariant> pair_integrals(const Operator& op, const std::vector<symb
       ex F = GiNaC::normal(op.coefficients[j] / op.coefficients[i]);
       bool closed = true;
       for (std::size_t k = 0; k < n; ++k)
-        if (k != i && k != j && F.has(x[k]) &&
-            std::find(constants.begin(), constants.end(), x[k]) == constants.end())
-          closed = false;
-      if (!closed) continue;
+        if (k != i && k != j && F.has(x[k]) && !is_constant(x[k])) closed = false;
+      if (!closed) {
+        open.push_back({i, j});
+        continue;
+      }
       auto r = ode_first_integral(op.coefficients[i], op.coefficients[j], x[i], x[j]);
       if (!r) continue;
       std::vector<ex> lam(n, 0);  // the ratio dx_i/P_i = dx_j/P_j as P_j dx_i - P_i dx_j = 0
@@ -140,7 +147,50 @@ std::vector<Invariant> pair_integrals(const Operator& op, const std::vector<symb
       lam[j] = -op.coefficients[i];
       out.push_back({r->value, "closed pair (" + x[i].get_name() + ", " + x[j].get_name() +
                                    "): " + r->method, lam});
+      pair_found.push_back(r->value);
     }
+  }
+  // Reduction.
+  symbol c("c_level");
+  for (int round = 0; round < 3 && !open.empty() && !pair_found.empty(); ++round) {
+    std::vector<std::pair<std::size_t, std::size_t>> still;
+    bool progress = false;
+    for (const auto& [i, j] : open) {
+      deadline.check();
+      ex F = GiNaC::normal(op.coefficients[j] / op.coefficients[i]);
+      std::vector<std::size_t> others;
+      for (std::size_t k = 0; k < n; ++k)
+        if (k != i && k != j && F.has(x[k]) && !is_constant(x[k])) others.push_back(k);
+      bool done = false;
+      if (others.size() == 1) {
+        const symbol& xk = x[others[0]];
+        for (const ex& psi : std::vector<ex>(pair_found)) {
+          if (!psi.has(xk) || psi.has(x[j])) continue;
+          ex A = GiNaC::normal(psi.diff(xk));
+          if (A.has(xk) || A.is_zero()) continue;
+          ex B = GiNaC::normal(psi - A * xk);
+          if (B.has(xk)) continue;
+          ex Fc = GiNaC::normal(F.subs(xk == (c - B) / A));
+          bool closed = true;
+          for (std::size_t k = 0; k < n; ++k)
+            if (k != i && k != j && Fc.has(x[k]) && !is_constant(x[k])) closed = false;
+          if (!closed) continue;
+          auto r = ode_first_integral(1, Fc, x[i], x[j]);
+          if (!r) continue;
+          ex phi = r->value.subs(c == psi);
+          std::vector<ex> lam;
+          for (const auto& v : x) lam.push_back(phi.diff(v));
+          out.push_back({phi, "reduction on " + xk.get_name() + " = (c - B)/A, then closed pair (" +
+                                  x[i].get_name() + ", " + x[j].get_name() + "): " + r->method, lam});
+          pair_found.push_back(phi);
+          done = progress = true;
+          break;
+        }
+      }
+      if (!done) still.push_back({i, j});
+    }
+    open = still;
+    if (!progress) break;
   }
   return out;
 }

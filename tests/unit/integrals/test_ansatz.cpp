@@ -70,3 +70,14 @@ TEST(FirstIntegrals, RanksOfFields) {
   EXPECT_EQ(integrals::field_rank({op({1, 0, 0}), op({0, 1, 0}), op({1, 1, 0})}, {x, y, z}), 2u);
   EXPECT_EQ(integrals::jacobian_rank({x + y, 2 * x + 2 * y}, {x, y}), 1u);
 }
+
+TEST(FirstIntegrals, ReductionClosesAPair) {
+  // d/dx1 + x1 d/dx2 + x2 d/dx3: dx3/dx1 = x2 closes once x2 = c + x1^2/2.
+  GiNaC::symbol x1("x1"), x2("x2"), x3("x3");
+  auto inv = integrals::first_integrals({op({1, x1, x2})}, {x1, x2, x3}, 2, Deadline());
+  ASSERT_EQ(inv.size(), 2u);
+  bool reduced = false;
+  for (const auto& i : inv) reduced = reduced || i.method.find("reduction") == 0;
+  EXPECT_TRUE(reduced);
+  for (const auto& i : inv) EXPECT_TRUE(expr::vanishes(i.value.diff(x1) + x1 * i.value.diff(x2) + x2 * i.value.diff(x3)));
+}
