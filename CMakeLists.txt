@@ -49,6 +49,7 @@ idapbc_stage(core SOURCES lib/core/src/error.cpp lib/core/src/suggest.cpp
              DEPS fmt::fmt)
 idapbc_stage(expr SOURCES lib/expr/src/symbol_table.cpp lib/expr/src/parse.cpp
              lib/expr/src/algebra.cpp lib/expr/src/tex_name.cpp lib/expr/src/print.cpp
+             lib/expr/src/trig.cpp
              DEPS idapbc::core PkgConfig::GINAC PkgConfig::CLN)
 idapbc_stage(spec SOURCES lib/spec/src/source.cpp lib/spec/src/read_spec.cpp
              DEPS idapbc::expr ${IDAPBC_YAML})

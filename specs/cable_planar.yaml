@@ -29,3 +29,6 @@ design:
   # on the equilibrium manifold -2xy cos + by cos + ab sin cos + 2x^2 sin - 2bx sin = 0:
   # theta = 0, x = b/2 and any y; the bar hangs below the anchors (y < 0)
   equilibrium: {x: "b/2", y: -1, theta: 0}
+
+# What `idapbc solve` must report (checked by tests/golden/check_solution.py).
+expect: {status: solved, invariants: 2}

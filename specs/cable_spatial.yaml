@@ -26,3 +26,6 @@ design:
   M_d: [["k0", 0, 0], [0, "y^2/2 + k1", "Md23(y, z)"], [0, "Md23(y, z)", "z^2/2 + k2"]]
   # natural equilibria q* = [x*, y*, 0]; the mass hangs below the anchors (y* < 0)
   equilibrium: {x: "b/2", y: -1, z: 0}
+
+# What `idapbc solve` must report (checked by tests/golden/check_solution.py).
+expect: {status: unsolved}

@@ -25,3 +25,6 @@ design:
   J_d: [[0, "J1", "J2"], ["-J1", 0, "J3"], ["-J2", "-J3", 0]]
   R_d: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
   equilibrium: {x1: "x1s", x2: 1, x3: "x1s + 1"}
+
+# What `idapbc solve` must report (checked by tests/golden/check_solution.py).
+expect: {status: incompatible}

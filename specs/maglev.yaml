@@ -21,3 +21,6 @@ design:
   J_d: [[0, 0, "-alpha"], [0, 0, 1], ["alpha", -1, 0]]
   R_d: [[r, 0, 0], [0, 0, 0], [0, 0, 0]]
   equilibrium: {x1: "sqrt(2*k*m*g)", x2: 0.5, x3: 0}
+
+# What `idapbc solve` must report (checked by tests/golden/check_solution.py).
+expect: {status: solved, invariants: 1}

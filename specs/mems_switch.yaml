@@ -30,3 +30,6 @@ design:
   R_d: [[0, 0, 0], [0, b, 0], [0, 0, "1/r"]]
   # open-loop equilibria: x2* = 0, x3* = (c0 + x1*) sqrt(2 c1 x1* (a1 + a2 x1*^2))
   equilibrium: {x1: "x1s", x2: 0, x3: "(c0 + x1s)*sqrt(2*c1*x1s*(a1 + a2*x1s^2))"}
+
+# What `idapbc solve` must report (checked by tests/golden/check_solution.py).
+expect: {status: solved, invariants: 1}

@@ -39,3 +39,6 @@ mechanical:
 design:
   Md_Minv: [["lambda1", "lambda2"], ["lambda3(q2)", "lambda4"]]
   equilibrium: {q1: "Pi", q2: 0}
+
+# What `idapbc solve` must report (checked by tests/golden/check_solution.py).
+expect: {status: unsolved}

@@ -72,7 +72,7 @@ GiNaC::ex normal_form(const GiNaC::ex& e) {
                            !n.has(GiNaC::tan(GiNaC::wild()))))
       return n;
     GiNaC::ex t = n.subs(GiNaC::tan(GiNaC::wild()) == GiNaC::sin(GiNaC::wild()) / GiNaC::cos(GiNaC::wild()));
-    t = GiNaC::normal(t).expand();
+    t = GiNaC::normal(expand_trig(t)).numer().expand();
     t = t.subs(GiNaC::pow(GiNaC::sin(GiNaC::wild()), 2) == 1 - GiNaC::pow(GiNaC::cos(GiNaC::wild()), 2),
                GiNaC::subs_options::algebraic);
     return GiNaC::normal(t);

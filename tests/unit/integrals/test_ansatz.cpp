@@ -44,9 +44,9 @@ TEST(Ansatz, InconsistentGivesNothing) {
 }
 
 TEST(ExpandTrig, SumsAndMultiples) {
-  EXPECT_TRUE(expr::vanishes(integrals::expand_trig(GiNaC::sin(x + y)) -
+  EXPECT_TRUE(expr::vanishes(expr::expand_trig(GiNaC::sin(x + y)) -
                              (GiNaC::sin(x) * GiNaC::cos(y) + GiNaC::cos(x) * GiNaC::sin(y))));
-  ex e = integrals::expand_trig(GiNaC::cos(2 * x));
+  ex e = expr::expand_trig(GiNaC::cos(2 * x));
   EXPECT_FALSE(e.has(GiNaC::cos(2 * x)));
   EXPECT_TRUE(expr::vanishes(e - GiNaC::cos(2 * x)));
 }

@@ -46,6 +46,10 @@ bool sign_is_negative(const GiNaC::ex& e);
 // The rank of a matrix of expressions.
 unsigned rank(const GiNaC::matrix& m);
 
+// sin/cos/tan of sums of variables and of small integer multiples (|n| <= 4)
+// expanded into polynomials in sin/cos of the single variables; tan = sin/cos.
+GiNaC::ex expand_trig(const GiNaC::ex& e);
+
 // Calls of unknown (user) functions and their derivatives inside `e`.
 GiNaC::exset unknown_function_calls(const GiNaC::ex& e);
 

@@ -32,8 +32,4 @@ std::optional<GiNaC::ex> ansatz_particular(const std::vector<Operator>& ops,
                                            const std::vector<GiNaC::symbol>& x, int degree,
                                            const Deadline& deadline);
 
-// sin/cos of sums and small integer multiples expanded into products of
-// sin/cos of the single terms; tan = sin/cos.
-GiNaC::ex expand_trig(const GiNaC::ex& e);
-
 }  // namespace idapbc::integrals

@@ -1,0 +1,81 @@
+// Expansion of sin/cos of sums and small integer multiples (see algebra.hpp).
+#include "idapbc/expr/algebra.hpp"
+
+namespace idapbc::expr {
+
+namespace {
+
+using GiNaC::ex;
+
+bool linear_combination_of_symbols(const ex& g, std::vector<std::pair<ex, int>>& terms) {
+  ex e = g.expand();
+  auto one = [&](const ex& t) {
+    if (GiNaC::is_a<GiNaC::symbol>(t)) {
+      terms.push_back({t, 1});
+      return true;
+    }
+    if (GiNaC::is_a<GiNaC::mul>(t) && t.nops() == 2 && GiNaC::is_a<GiNaC::numeric>(t.op(1)) &&
+        GiNaC::is_a<GiNaC::symbol>(t.op(0))) {
+      const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(t.op(1));
+      if (n.is_integer() && GiNaC::abs(n) <= 4) {
+        terms.push_back({t.op(0), n.to_int()});
+        return true;
+      }
+    }
+    return false;
+  };
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    for (std::size_t i = 0; i < e.nops(); ++i)
+      if (!one(e.op(i))) return false;
+    return true;
+  }
+  return one(e);
+}
+
+// sin and cos of sum_k n_k y_k as polynomials in sin y_k, cos y_k.
+std::pair<ex, ex> sin_cos_of(const std::vector<std::pair<ex, int>>& terms) {
+  ex s = 0, c = 1;
+  for (const auto& [y, n] : terms) {
+    int k = std::abs(n);
+    ex sy = GiNaC::sin(y), cy = GiNaC::cos(y);
+    if (n < 0) sy = -sy;
+    for (int r = 0; r < k; ++r) {
+      ex s2 = s * cy + c * sy, c2 = c * cy - s * sy;
+      s = s2;
+      c = c2;
+    }
+  }
+  return {s.expand(), c.expand()};
+}
+
+struct TrigExpander : GiNaC::map_function {
+  ex operator()(const ex& e) override {
+    if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
+      const std::string n = GiNaC::ex_to<GiNaC::function>(e).get_name();
+      if (n == "sin" || n == "cos" || n == "tan") {
+        ex arg = e.op(0).map(*this);
+        std::vector<std::pair<ex, int>> terms;
+        bool ok = linear_combination_of_symbols(arg, terms) &&
+                  !(terms.size() == 1 && std::abs(terms[0].second) == 1);
+        if (ok) {
+          auto [s, c] = sin_cos_of(terms);
+          if (n == "sin") return s;
+          if (n == "cos") return c;
+          return s / c;
+        }
+        if (n == "tan") return GiNaC::sin(arg) / GiNaC::cos(arg);
+        return n == "sin" ? GiNaC::sin(arg) : GiNaC::cos(arg);
+      }
+    }
+    return e.map(*this);
+  }
+};
+
+}  // namespace
+
+GiNaC::ex expand_trig(const GiNaC::ex& e) {
+  TrigExpander t;
+  return t(e);
+}
+
+}  // namespace idapbc::expr
