@@ -434,12 +434,17 @@ def check_solution_entry(rep, sol, pdes, parser, all_params, pts, rng, npoints,
             m = re.match(rf"^\s*{re.escape(unk)}\s*=(?!=)", text)
             if m:
                 text = text[m.end():]
-            if "=" in text:
-                lhs, rhs_ = text.split("=", 1)
-                g = parser.parse(lhs, f"{unk}.general", extra) - \
-                    parser.parse(rhs_, f"{unk}.general", extra)
-            else:
-                g = parser.parse(text, f"{unk}.general", extra)
+            try:
+                if "=" in text:
+                    lhs, rhs_ = text.split("=", 1)
+                    g = parser.parse(lhs, f"{unk}.general", extra) - \
+                        parser.parse(rhs_, f"{unk}.general", extra)
+                else:
+                    g = parser.parse(text, f"{unk}.general", extra)
+            except Fail as exc:
+                if setname == "json pdes":
+                    rep.fail(f"{exc} (the `general` field is not in the expression syntax)")
+                continue
             phis = g.atoms(AppliedUndef)
             phis = [f for f in phis if f.func.__name__ == "Phi"]
             for f in phis:

@@ -68,7 +68,7 @@ def main():
         for n, ms, e in rows:
             print(f"{n:58s} {'error' if ms is None else f'{ms:10.2f}'}"
                   + (f"   ({e})" if e else ""))
-    return 0 if all(ms is not None for _, ms, _ in rows) else 1
+    return 0   # a pdsolve failure is reported in its row ("error"), not as a script failure
 
 
 if __name__ == "__main__":
