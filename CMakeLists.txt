@@ -56,13 +56,14 @@ idapbc_stage(spec SOURCES lib/spec/src/source.cpp lib/spec/src/read_spec.cpp
 idapbc_stage(model SOURCES lib/model/src/build_model.cpp lib/model/src/checks.cpp
              DEPS idapbc::spec)
 idapbc_stage(matching SOURCES lib/matching/src/annihilator.cpp lib/matching/src/matching.cpp
+             lib/matching/src/kinetic.cpp
              DEPS idapbc::model)
 idapbc_stage(pfaffian SOURCES lib/pfaffian/src/pfaffian.cpp
              DEPS idapbc::matching)
 idapbc_stage(integrals SOURCES lib/integrals/src/quadrature.cpp lib/integrals/src/ode.cpp
              lib/integrals/src/ansatz.cpp lib/integrals/src/first_integrals.cpp
              DEPS idapbc::pfaffian)
-idapbc_stage(solution SOURCES lib/solution/src/solution.cpp
+idapbc_stage(solution SOURCES lib/solution/src/solution.cpp lib/solution/src/mechanical.cpp
              DEPS idapbc::integrals)
 idapbc_stage(emit SOURCES lib/emit/src/json.cpp lib/emit/src/latex.cpp lib/emit/src/text.cpp
              lib/emit/src/solution.cpp

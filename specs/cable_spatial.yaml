@@ -28,4 +28,4 @@ design:
   equilibrium: {x: "b/2", y: -1, z: 0}
 
 # What `idapbc solve` must report (checked by tests/golden/check_solution.py).
-expect: {status: unsolved}
+expect: {status: solved, invariants: 2}

@@ -41,4 +41,4 @@ design:
   equilibrium: {q1: "Pi", q2: 0}
 
 # What `idapbc solve` must report (checked by tests/golden/check_solution.py).
-expect: {status: unsolved}
+expect: {status: solved, invariants: 1}

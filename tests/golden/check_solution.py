@@ -99,22 +99,26 @@ class Parser:
                 else sp.Integer(text)
         if not isinstance(text, str):
             raise Fail(f"{where}: expected an expression string, got {text!r}")
+        # every identifier is renamed to a private token first, so that names that are
+        # Python keywords or SymPy names (lambda, I, E, S, N, beta, ...) stay plain symbols
         local = {}
         for ident in set(IDENT.findall(text)):
+            tok = "QQ_" + ident
             if extra and ident in extra:
-                local[ident] = extra[ident]
+                local[tok] = extra[ident]
             elif ident in FUNCS:
-                local[ident] = FUNCS[ident]
+                local[tok] = FUNCS[ident]
             elif ident == "Pi":
-                local[ident] = sp.pi
+                local[tok] = sp.pi
             elif ident in self.funcs:
-                local[ident] = self.funcs[ident]
+                local[tok] = self.funcs[ident]
             elif ident in self.lets:
-                local[ident] = self.lets[ident]
+                local[tok] = self.lets[ident]
             else:
-                local[ident] = self.symbol(ident)
+                local[tok] = self.symbol(ident)
+        safe = IDENT.sub(lambda m: "QQ_" + m.group(0), text)
         try:
-            expr = parse_expr(text, local_dict=local, global_dict=dict(PARSER_GLOBALS),
+            expr = parse_expr(safe, local_dict=local, global_dict=dict(PARSER_GLOBALS),
                               transformations=TRANSFORMS, evaluate=True)
         except Exception as exc:  # noqa: BLE001
             raise Fail(f"{where}: cannot parse {text!r}: {exc}") from None
@@ -373,7 +377,6 @@ def check_solution_entry(rep, sol, pdes, parser, all_params, pts, rng, npoints,
     sets = [("json pdes", ops)]
     if indep is not None:
         sets.append(("independently derived pdes", indep))
-    has_u = any(u in sp.sympify(e).free_symbols for co, r in ops for e in co + [r])
     has_u_coef = any(u in sp.sympify(e).free_symbols for co, r in ops for e in co)
     has_funcs = any(sp.sympify(e).atoms(AppliedUndef) for co, r in ops for e in co + [r])
 
@@ -646,6 +649,17 @@ def check_result(path, result, rc, npoints, seed, verbose):
     if status in ("solved", "partial", "incompatible", "unsolved") and not sols:
         rep.fail("no `solutions` entry")
     indep, why = independent_rows(path, parser)
+    if indep is None and isinstance(spec.raw.get("pde"), dict):
+        # our own reading of a `pde:` spec (the equations as given)
+        try:
+            pde = spec.raw["pde"]
+            rows = [[parser.parse(c, "spec coefficients") for c in eq["coefficients"]]
+                    + [parser.parse(eq["rhs"], "spec rhs")] for eq in pde["equations"]]
+            indep = (pde.get("unknown", "u"), [str(v) for v in pde["variables"]], rows)
+            rep.note(why + "; using this checker's own reading of the pde spec")
+            why = None
+        except Exception as exc:  # noqa: BLE001
+            why = f"{why}; own reading failed too ({exc})"
     indep_ops = {}
     if indep is None:
         rep.note(why)

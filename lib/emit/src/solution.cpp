@@ -56,12 +56,46 @@ nlohmann::json solution_json(const solution::Solution& sol) {
     }
     e["particular"] = s.particular ? nlohmann::json(to_string(*s.particular)) : nlohmann::json(nullptr);
     if (s.particular) e["particular_method"] = s.particular_method;
-    if (s.status == "solved" || s.status == "partial") e["general"] = solution::general_solution(s);
+    if ((s.status == "solved" || s.status == "partial") && (s.particular || s.implicit))
+      e["general"] = solution::general_solution(s);
     if (s.obstruction) e["obstruction"] = to_string(*s.obstruction);
     e["verified"] = s.verified && (s.status == "solved" || s.status == "partial");
     if (e["verified"]) e["verified_by"] = s.verified_by;
     j["solutions"].push_back(e);
     if (s.obstruction) j["obstruction"] = to_string(*s.obstruction);
+  }
+  if (sol.kinetic) {
+    const auto& k = *sol.kinetic;
+    nlohmann::json kj;
+    kj["status"] = k.status;
+    if (!k.reason.empty()) kj["reason"] = k.reason;
+    kj["conditions"] = nlohmann::json::array();
+    for (const auto& c : k.conditions) kj["conditions"].push_back(to_string(c));
+    if (!k.function.empty()) kj["unknown"] = k.function;
+    if (k.pde) {
+      kj["invariants"] = nlohmann::json::array();
+      for (const auto& inv : k.pde->invariants) kj["invariants"].push_back(to_string(inv.value));
+      kj["pde_status"] = k.pde->status;
+    }
+    if (!k.family.empty()) kj["family"] = k.family;
+    if (k.solution) kj["solution"] = to_string(*k.solution);
+    if (!k.choice.empty()) kj["choice"] = k.choice;
+    auto mat = [](const GiNaC::matrix& m) {
+      nlohmann::json a = nlohmann::json::array();
+      for (unsigned i = 0; i < m.rows(); ++i) {
+        nlohmann::json r = nlohmann::json::array();
+        for (unsigned c = 0; c < m.cols(); ++c) r.push_back(to_string(m(i, c)));
+        a.push_back(r);
+      }
+      return a;
+    };
+    if (k.M_d) j["M_d"] = mat(*k.M_d);
+    if (k.J_2) j["J_2"] = mat(*k.J_2);
+    if (k.M_d_positive) kj["M_d_positive_at_equilibrium"] = *k.M_d_positive;
+    kj["verified"] = k.verified;
+    j["kinetic"] = kj;
+    if (!sol.solutions.empty() && sol.solutions.back().status != "unsolved" && sol.solutions.back().particular)
+      j["V_d"] = solution::general_solution(sol.solutions.back());
   }
   j["timing_ms"] = sol.milliseconds;
   return j;
@@ -79,11 +113,20 @@ std::string solution_text(const solution::Solution& sol) {
     if (s.particular)
       os << "  particular: " << to_string(*s.particular) << "    [" << s.particular_method << "]\n";
     if (s.obstruction) os << "  obstruction: " << to_string(*s.obstruction) << "\n";
-    if (s.status == "solved" || s.status == "partial") {
+    if ((s.status == "solved" || s.status == "partial") && (s.particular || s.implicit)) {
       os << "  general: " << (s.implicit ? "" : s.unknown.get_name() + " = ")
          << solution::general_solution(s) << "\n";
       os << "  verified: " << (s.verified ? "yes (" + s.verified_by + ")" : "no") << "\n";
     }
+  }
+  if (sol.kinetic) {
+    const auto& k = *sol.kinetic;
+    os << "kinetic-energy matching: " << k.status << (k.reason.empty() ? "" : " (" + k.reason + ")") << "\n";
+    for (const auto& c : k.conditions) os << "  condition: " << to_string(c) << " = 0\n";
+    if (!k.family.empty()) os << "  family: " << k.family << "\n";
+    if (k.solution) os << "  chosen: " << k.function << " = " << to_string(*k.solution) << "  [" << k.choice << "]\n";
+    if (k.M_d_positive) os << "  M_d positive definite at the equilibrium: " << (*k.M_d_positive ? "yes" : "no") << "\n";
+    if (k.status == "solved") os << "  verified (for all p, with J_2): " << (k.verified ? "yes" : "no") << "\n";
   }
   os << fmt::format("time: {:.1f} ms\n", sol.milliseconds);
   return os.str();

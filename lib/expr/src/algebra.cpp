@@ -117,6 +117,72 @@ std::string zero_evidence(const GiNaC::ex& e) {
 
 bool vanishes(const GiNaC::ex& e) { return !zero_evidence(e).empty(); }
 
+// exp(a + c log g) = exp(a) g^c, so that integrating factors stay algebraic.
+namespace {
+struct ExpMerger : GiNaC::map_function {
+  GiNaC::ex operator()(const GiNaC::ex& e) override {
+    GiNaC::ex m = e.map(*this);
+    auto is_exp = [](const GiNaC::ex& f) {
+      return GiNaC::is_a<GiNaC::function>(f) && GiNaC::ex_to<GiNaC::function>(f).get_name() == "exp";
+    };
+    if (GiNaC::is_a<GiNaC::power>(m) && is_exp(m.op(0)) && GiNaC::is_a<GiNaC::numeric>(m.op(1)))
+      return GiNaC::exp((m.op(0).op(0) * m.op(1)).expand());
+    if (!GiNaC::is_a<GiNaC::mul>(m)) return m;
+    GiNaC::ex arg = 0, rest = 1;
+    int count = 0;
+    for (std::size_t i = 0; i < m.nops(); ++i) {
+      const GiNaC::ex& f = m.op(i);
+      if (is_exp(f)) {
+        arg += f.op(0);
+        ++count;
+      } else if (GiNaC::is_a<GiNaC::power>(f) && is_exp(f.op(0)) && GiNaC::is_a<GiNaC::numeric>(f.op(1))) {
+        arg += f.op(0).op(0) * f.op(1);
+        ++count;
+      } else {
+        rest *= f;
+      }
+    }
+    if (count < 2) return m;
+    return rest * GiNaC::exp(arg.expand());
+  }
+};
+}  // namespace
+
+GiNaC::ex merge_exp(const GiNaC::ex& e) {
+  ExpMerger m;
+  return m(e);
+}
+
+GiNaC::ex exp_of(const GiNaC::ex& arg) {
+  GiNaC::ex a = arg.expand();
+  GiNaC::ex rest = 0, factor = 1;
+  auto one = [&](const GiNaC::ex& t) {
+    GiNaC::ex c = 1, lg;
+    bool found = false;
+    if (GiNaC::is_a<GiNaC::function>(t) && GiNaC::ex_to<GiNaC::function>(t).get_name() == "log") {
+      lg = t;
+      found = true;
+    } else if (GiNaC::is_a<GiNaC::mul>(t)) {
+      for (std::size_t i = 0; i < t.nops(); ++i) {
+        const GiNaC::ex& f = t.op(i);
+        if (!found && GiNaC::is_a<GiNaC::function>(f) && GiNaC::ex_to<GiNaC::function>(f).get_name() == "log") {
+          lg = f;
+          found = true;
+        } else {
+          c *= f;
+        }
+      }
+    }
+    if (found && GiNaC::is_a<GiNaC::numeric>(c)) factor *= GiNaC::pow(lg.op(0), c);
+    else rest += t;
+  };
+  if (GiNaC::is_a<GiNaC::add>(a))
+    for (std::size_t i = 0; i < a.nops(); ++i) one(a.op(i));
+  else
+    one(a);
+  return factor * GiNaC::exp(rest);
+}
+
 bool depends_on(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols) {
   for (const auto& s : symbols)
     if (e.has(s)) return true;

@@ -92,6 +92,8 @@ void SymbolTable::declare_function(const std::string& name, unsigned arity,
 }
 
 GiNaC::symbol SymbolTable::internal_symbol(const std::string& preferred) {
+  if (const NameEntry* e = find(preferred); e && e->kind == NameKind::internal)
+    return GiNaC::ex_to<GiNaC::symbol>(e->value);  // the same internal name, the same symbol
   std::string name = preferred;
   for (int k = 1; index_.count(name); ++k) name = preferred + "_" + std::to_string(k);
   GiNaC::symbol s(name, tex_name(name));

@@ -22,7 +22,7 @@ class AtomSpace {
  public:
   AtomSpace(const std::vector<symbol>& x, const std::vector<ex>& exprs) : x_(x) {
     for (const auto& v : x) gens_.push_back(v);
-    for (const auto& e : exprs) collect(expr::expand_trig(e));
+    for (const auto& e : exprs) collect(expr::merge_exp(expr::expand_trig(e)));
     finish();
   }
 
@@ -30,7 +30,7 @@ class AtomSpace {
   const std::vector<symbol>& generators() const { return gens_; }
 
   ex to_atoms(const ex& e) const {
-    ex t = expr::expand_trig(e).subs(forward_, GiNaC::subs_options::no_pattern);
+    ex t = expr::merge_exp(expr::expand_trig(e)).subs(forward_, GiNaC::subs_options::no_pattern);
     return t;
   }
   ex from_atoms(const ex& e) const { return e.subs(backward_, GiNaC::subs_options::no_pattern); }

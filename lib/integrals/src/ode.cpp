@@ -13,37 +13,6 @@ namespace {
 using GiNaC::ex;
 using GiNaC::symbol;
 
-// exp(a + c log g) = exp(a) g^c, so that integrating factors stay algebraic.
-ex exp_of(const ex& arg) {
-  ex a = arg.expand();
-  ex rest = 0, factor = 1;
-  auto one = [&](const ex& t) {
-    ex c = 1, lg;
-    bool found = false;
-    if (GiNaC::is_a<GiNaC::function>(t) && GiNaC::ex_to<GiNaC::function>(t).get_name() == "log") {
-      lg = t;
-      found = true;
-    } else if (GiNaC::is_a<GiNaC::mul>(t)) {
-      for (std::size_t i = 0; i < t.nops(); ++i) {
-        const ex& f = t.op(i);
-        if (!found && GiNaC::is_a<GiNaC::function>(f) && GiNaC::ex_to<GiNaC::function>(f).get_name() == "log") {
-          lg = f;
-          found = true;
-        } else {
-          c *= f;
-        }
-      }
-    }
-    if (found && GiNaC::is_a<GiNaC::numeric>(c)) factor *= GiNaC::pow(lg.op(0), c);
-    else rest += t;
-  };
-  if (GiNaC::is_a<GiNaC::add>(a))
-    for (std::size_t i = 0; i < a.nops(); ++i) one(a.op(i));
-  else
-    one(a);
-  return factor * GiNaC::exp(rest);
-}
-
 bool annihilates(const ex& phi, const ex& Px, const ex& Py, const symbol& x, const symbol& y) {
   if (!phi.has(x) && !phi.has(y)) return false;
   return expr::vanishes(Px * phi.diff(x) + Py * phi.diff(y));
@@ -80,7 +49,7 @@ std::optional<ex> linear(const ex& F, const symbol& x, const symbol& y) {
   if (b.has(y)) return std::nullopt;
   auto ia = integrate(a, x);
   if (!ia) return std::nullopt;
-  ex mu = exp_of(-*ia);
+  ex mu = expr::exp_of(-*ia);
   auto ib = integrate(GiNaC::normal(b * mu), x);
   if (!ib) {
     ib = integrate((b * mu).expand(), x);
@@ -107,7 +76,7 @@ std::optional<ex> integrating_factor(const ex& M, const ex& N, const symbol& x, 
     ex r = GiNaC::normal(d / N);
     if (!r.has(y)) {
       if (auto ir = integrate(r, x)) {
-        ex mu = exp_of(*ir);
+        ex mu = expr::exp_of(*ir);
         if (auto e = exact(GiNaC::normal(mu * M), GiNaC::normal(mu * N), x, y)) return e;
       }
     }
@@ -116,7 +85,7 @@ std::optional<ex> integrating_factor(const ex& M, const ex& N, const symbol& x, 
     ex r = GiNaC::normal(-d / M);
     if (!r.has(x)) {
       if (auto ir = integrate(r, y)) {
-        ex mu = exp_of(*ir);
+        ex mu = expr::exp_of(*ir);
         if (auto e = exact(GiNaC::normal(mu * M), GiNaC::normal(mu * N), x, y)) return e;
       }
     }

@@ -240,7 +240,7 @@ std::optional<ex> raw(const ex& f, const symbol& x, int depth) {
 std::optional<GiNaC::ex> integrate(const GiNaC::ex& f, const GiNaC::symbol& x) {
   std::optional<ex> r;
   try {
-    r = raw(f, x, 0);
+    r = raw(expr::merge_exp(f), x, 0);
   } catch (const std::exception&) {
     return std::nullopt;
   }

@@ -5,6 +5,7 @@
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/integrals/quadrature.hpp"
+#include "solve_one.hpp"
 
 namespace idapbc::solution {
 
@@ -59,15 +60,18 @@ std::optional<std::vector<ex>> in_span(const std::vector<Operator>& L, const Ope
   return out;
 }
 
+// X_a u = linear_a u + rhs_a for every a (linear_a = 0 unless linear in u).
 struct Checker {
   std::vector<Operator> ops;
   std::vector<ex> rhs;
   std::vector<symbol> x;
+  std::vector<ex> linear;
   std::string evidence = "symbolic";
 
   bool holds(const ex& u, bool homogeneous) {
     for (std::size_t a = 0; a < ops.size(); ++a) {
-      ex r = integrals::apply(ops[a], u, x) - (homogeneous ? ex(0) : rhs[a]);
+      ex r = integrals::apply(ops[a], u, x);
+      if (!homogeneous) r -= rhs[a] + (linear.empty() ? ex(0) : linear[a] * u);
       std::string ev = expr::zero_evidence(r);
       if (ev.empty()) return false;
       if (ev == "numeric") evidence = "numeric";
@@ -110,6 +114,31 @@ ex tidy(const ex& phi, const std::vector<symbol>& x) {
     return false;
   };
   ex n = GiNaC::normal(phi);
+  // A sum of multiples of logarithms: exp of it is an invariant too, and algebraic.
+  {
+    ex e = n.expand();
+    bool logs = true;
+    ex prod = 1;
+    auto term = [&](const ex& t) {
+      if (GiNaC::is_a<GiNaC::function>(t) && GiNaC::ex_to<GiNaC::function>(t).get_name() == "log") {
+        prod *= t.op(0);
+      } else if (GiNaC::is_a<GiNaC::mul>(t) && t.nops() == 2 && GiNaC::is_a<GiNaC::numeric>(t.op(1)) &&
+                 GiNaC::is_a<GiNaC::function>(t.op(0)) &&
+                 GiNaC::ex_to<GiNaC::function>(t.op(0)).get_name() == "log" &&
+                 GiNaC::ex_to<GiNaC::numeric>(t.op(1)).is_integer()) {
+        prod *= GiNaC::pow(t.op(0).op(0), t.op(1));
+      } else if (!has_var(t)) {
+        // additive constant: drop
+      } else {
+        logs = false;
+      }
+    };
+    if (GiNaC::is_a<GiNaC::add>(e))
+      for (std::size_t i = 0; i < e.nops(); ++i) term(e.op(i));
+    else
+      term(e);
+    if (logs && has_var(prod)) n = GiNaC::normal(prod);
+  }
   ex nd = n.numer_denom();
   if (has_var(nd.op(1))) return n;
   ex p = nd.op(0).expand();
@@ -134,6 +163,24 @@ ex tidy(const ex& phi, const std::vector<symbol>& x) {
   return p;
 }
 
+// A particular solution: direct integration, then undetermined coefficients.
+std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Deadline& deadline) {
+  bool homogeneous = true;
+  for (const auto& r : chk.rhs)
+    if (!expr::vanishes(r)) homogeneous = false;
+  if (homogeneous) return std::make_pair(ex(0), std::string("homogeneous equations"));
+  if (auto d = direct_particular(chk)) return d;
+  for (int deg = 1; deg <= 4; ++deg) {
+    deadline.check();
+    auto u = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline);
+    if (u && chk.holds(*u, false))
+      return std::make_pair(*u, "undetermined coefficients, degree " + std::to_string(deg));
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& deadline,
                  std::vector<pfaffian::System>& systems) {
   Solved s;
@@ -153,7 +200,48 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
     if (p->rhs.has(s.unknown)) s.implicit = true;
   }
   Checker chk;
+  // Linear in u: R_a = a_a u + b_a, P free of u. With X mu = a mu (mu = exp(w),
+  // X w = a), u = mu (Phi(invariants) + v), X v = b/mu (METHOD.md).
   if (s.implicit) {
+    bool linear = true;
+    std::vector<ex> A, Bv;
+    std::vector<Operator> P;
+    for (const auto* p : pdes) {
+      for (const auto& c : p->coefficients)
+        if (c.has(s.unknown)) linear = false;
+      ex a = GiNaC::normal(p->rhs.diff(s.unknown));
+      ex b = GiNaC::normal(p->rhs - a * s.unknown);
+      if (a.has(s.unknown) || b.has(s.unknown)) linear = false;
+      A.push_back(a);
+      Bv.push_back(b);
+      P.push_back(Operator{p->coefficients});
+    }
+    if (linear && pdes.size() == 1) {  // systems: the compatibility conditions change; use (x, u)
+      Checker wchk{P, A, x, {}};
+      if (auto w = particular_of(wchk, deadline)) {
+        ex mu = expr::exp_of(w->first);
+        std::vector<ex> bmu;
+        for (const auto& b : Bv) bmu.push_back(expr::merge_exp(GiNaC::normal(b / mu)));
+        Checker vchk{P, bmu, x, {}};
+        bool mu_ok = true;
+        for (std::size_t a = 0; a < P.size(); ++a)
+          mu_ok = mu_ok && expr::vanishes(integrals::apply(P[a], mu, x) - A[a] * mu);
+        if (mu_ok) {
+          if (auto v = particular_of(vchk, deadline)) {
+            s.implicit = false;
+            s.multiplier = mu;
+            s.particular = expr::merge_exp(GiNaC::normal(mu * v->first));
+            s.particular_method = "linear in " + s.unknown.get_name() + ": integrating factor " +
+                                  expr::print(mu) + ", then " + v->second;
+            chk = Checker{P, Bv, x, A};
+          }
+        }
+      }
+    }
+  }
+  if (s.multiplier) {
+    // chk is set up above
+  } else if (s.implicit) {
     x.push_back(s.unknown);
     for (const auto* p : pdes) {
       Operator op{p->coefficients};
@@ -225,22 +313,10 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
   bool homogeneous = true;
   for (const auto& r : chk.rhs)
     if (!expr::vanishes(r)) homogeneous = false;
-  if (!s.implicit) {
-    if (homogeneous) {
-      s.particular = ex(0);
-      s.particular_method = "homogeneous equations";
-    } else if (auto d = direct_particular(chk)) {
-      s.particular = d->first;
-      s.particular_method = d->second;
-    } else {
-      for (int deg = 1; deg <= 4 && !s.particular; ++deg) {
-        deadline.check();
-        auto u = integrals::ansatz_particular(chk.ops, chk.rhs, x, deg, deadline);
-        if (u && chk.holds(*u, false)) {
-          s.particular = *u;
-          s.particular_method = "undetermined coefficients, degree " + std::to_string(deg);
-        }
-      }
+  if (!s.implicit && !s.multiplier) {
+    if (auto pp = particular_of(chk, deadline)) {
+      s.particular = pp->first;
+      s.particular_method = pp->second;
     }
   }
 
@@ -252,6 +328,33 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
   s.verified_by = chk.evidence;
 
   bool complete = s.invariants.size() == s.expected_invariants && (s.implicit || s.particular);
+  if (s.implicit && all && complete) {
+    bool has_u = false;
+    for (const auto& inv : s.invariants) has_u = has_u || inv.value.has(s.unknown);
+    if (!has_u) {
+      s.status = "incompatible";
+      s.reason = s.expected_invariants == 0
+                     ? "the Lie closure of the characteristic fields in (x, u) has full rank: no integral surface u(x) exists"
+                     : "no first integral involves the unknown: no integral surface u(x) exists";
+      if (s.closure_rank == x.size()) {
+        GiNaC::matrix M(static_cast<unsigned>(x.size()), static_cast<unsigned>(x.size()));
+        // The determinant of independent closure fields, nonzero: the obstruction.
+        std::vector<Operator> indep;
+        for (const auto& op : L) {
+          indep.push_back(op);
+          if (integrals::field_rank(indep, x) < indep.size()) indep.pop_back();
+          if (indep.size() == x.size()) break;
+        }
+        if (indep.size() == x.size()) {
+          for (unsigned i = 0; i < x.size(); ++i)
+            for (unsigned j = 0; j < x.size(); ++j) M(i, j) = indep[i].coefficients[j];
+          s.obstruction = GiNaC::normal(M.determinant());
+        }
+      }
+      s.invariants.clear();
+      return s;
+    }
+  }
   if (!all) {
     s.status = "unsolved";
     s.reason = "verification failed";
@@ -301,8 +404,6 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
   return s;
 }
 
-}  // namespace
-
 bool Solution::timed_out() const {
   for (const auto& s : solutions)
     if (s.timed_out) return true;
@@ -310,6 +411,7 @@ bool Solution::timed_out() const {
 }
 
 std::string Solution::status() const {
+  if (kinetic && kinetic->status != "solved") return kinetic->status;
   if (solutions.empty()) return "solved";
   for (const char* st : {"incompatible", "unsolved", "partial"})
     for (const auto& s : solutions)
@@ -319,10 +421,21 @@ std::string Solution::status() const {
 
 Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline) {
   auto t0 = std::chrono::steady_clock::now();
-  Solution out{p, {}, 0};
+  Solution out{p, {}, std::nullopt, 0};
   std::vector<const matching::Pde*> pdes;
   for (const auto& e : p.matching.pdes) pdes.push_back(&e);
-  if (!pdes.empty()) {
+  if (p.matching.model.spec.kind == spec::Kind::mechanical && p.matching.model.kinetic_shaping) {
+    try {
+      solve_mechanical(out, deadline);
+    } catch (const Timeout&) {
+      out.solutions.clear();
+      Solved s;
+      s.status = "unsolved";
+      s.reason = "time limit reached";
+      s.timed_out = true;
+      out.solutions.push_back(s);
+    }
+  } else if (!pdes.empty()) {
     try {
       out.solutions.push_back(solve_one(pdes, deadline, out.pfaffian.systems));
     } catch (const Timeout&) {
@@ -344,6 +457,8 @@ std::string general_solution(const Solved& s, expr::Style style) {
   std::string args;
   for (const auto& inv : s.invariants) args += (args.empty() ? "" : ", ") + expr::print(inv.value, style);
   std::string phi = style == expr::Style::latex ? "\\Phi\\left(" + args + "\\right)" : "Phi(" + args + ")";
+  if (s.multiplier && *s.multiplier != 1)
+    phi = (style == expr::Style::latex ? expr::print(*s.multiplier, style) + " " : expr::print(*s.multiplier, style) + "*") + phi;
   if (s.implicit) return phi + " = 0";
   if (!s.particular) return phi + " + ?";
   const ex& p = *s.particular;

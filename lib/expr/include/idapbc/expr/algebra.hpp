@@ -27,6 +27,13 @@ inline bool equal(const GiNaC::ex& a, const GiNaC::ex& b) { return vanishes(a - 
 // arithmetic), or "" when it is not zero.
 std::string zero_evidence(const GiNaC::ex& e);
 
+// exp(arg) with exp(a + c log g) = exp(a) g^c for numeric c, so that
+// integrating factors stay algebraic.
+GiNaC::ex exp_of(const GiNaC::ex& arg);
+
+// Products and integer powers of exponentials merged: exp(a)*exp(b)^k = exp(a + k b).
+GiNaC::ex merge_exp(const GiNaC::ex& e);
+
 // True if `e` contains any of `symbols`.
 bool depends_on(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols);
 

@@ -35,15 +35,33 @@ struct Solved {
   std::vector<integrals::Invariant> invariants;
   std::optional<GiNaC::ex> particular;
   std::string particular_method;
+  std::optional<GiNaC::ex> multiplier;  // linear in u: u = multiplier*Phi(...) + particular
   std::optional<GiNaC::ex> obstruction;
   bool verified = false;
   std::string verified_by;  // symbolic or numeric
   bool timed_out = false;
 };
 
+// Mechanical specs: the kinetic-energy matching and its solution.
+struct Kinetic {
+  std::vector<GiNaC::ex> conditions;  // the KE PDEs (each = 0), J_2 eliminated
+  std::string function;               // the unknown of M_d solved for, e.g. lambda3
+  std::optional<Solved> pde;          // the KE PDE's solution (first integrals in (q, f))
+  std::optional<GiNaC::ex> solution;  // the chosen f(q)
+  std::string family;                 // f(q) = ... with the free constant C
+  std::string choice;                 // why this C
+  std::optional<GiNaC::matrix> M_d, J_2;
+  std::optional<bool> M_d_positive;   // at the equilibrium, with the parameter values
+  bool verified = false;              // KE matching holds for all p with M_d and J_2
+  std::string status;                 // solved, incompatible, unsolved
+  std::string reason;
+  std::optional<GiNaC::ex> H_d;       // p' M_d^-1 p / 2 + V_d (with Phi)
+};
+
 struct Solution {
   pfaffian::Pfaffian pfaffian;  // with the combinations used filled in
   std::vector<Solved> solutions;
+  std::optional<Kinetic> kinetic;
   double milliseconds = 0;
   bool timed_out() const;
   // solved only if every solution is solved and verified.

@@ -1,0 +1,157 @@
+// Kinetic-energy matching (see kinetic.hpp).
+#include "idapbc/matching/kinetic.hpp"
+
+#include "idapbc/expr/algebra.hpp"
+#include "idapbc/matching/matching.hpp"
+
+namespace idapbc::matching {
+
+namespace {
+
+using GiNaC::ex;
+
+GiNaC::matrix grad(const ex& f, const std::vector<GiNaC::symbol>& q) {
+  GiNaC::matrix g(static_cast<unsigned>(q.size()), 1);
+  for (unsigned i = 0; i < q.size(); ++i) g(i, 0) = f.diff(q[i]);
+  return g;
+}
+
+ex quadratic(const GiNaC::matrix& W, const std::vector<GiNaC::symbol>& p) {
+  ex s = 0;
+  for (unsigned i = 0; i < p.size(); ++i)
+    for (unsigned j = 0; j < p.size(); ++j) s += p[i] * W(i, j) * p[j];
+  return s;
+}
+
+GiNaC::matrix normal_matrix(const GiNaC::matrix& m) {
+  GiNaC::matrix r(m.rows(), m.cols());
+  for (unsigned i = 0; i < m.rows(); ++i)
+    for (unsigned j = 0; j < m.cols(); ++j) r(i, j) = GiNaC::normal(m(i, j));
+  return r;
+}
+
+}  // namespace
+
+Kinetic kinetic_matching(const model::Model& m) {
+  Kinetic k;
+  const auto& q = m.coordinates;
+  const auto& p = m.spec.p;
+  const unsigned n = static_cast<unsigned>(q.size());
+  GiNaC::matrix Minv = normal_matrix(m.M.inverse());
+  GiNaC::matrix Mdinv = normal_matrix(m.M_d.inverse());
+  // J_2 skew, linear in p.
+  k.J2 = GiNaC::matrix(n, n);
+  for (unsigned i = 0; i < n; ++i)
+    for (unsigned j = i + 1; j < n; ++j) {
+      ex e = 0;
+      for (unsigned l = 0; l < n; ++l) {
+        GiNaC::symbol a("alpha" + std::to_string(i + 1) + std::to_string(j + 1) + "_" + std::to_string(l + 1));
+        k.alpha.push_back(a);
+        e += a * p[l];
+      }
+      k.J2(i, j) = e;
+      k.J2(j, i) = -e;
+    }
+  GiNaC::matrix pv(n, 1);
+  for (unsigned i = 0; i < n; ++i) pv(i, 0) = p[i];
+  GiNaC::matrix inner = grad(quadratic(Minv, p), q)
+                            .sub(m.Md_Minv.mul(grad(quadratic(Mdinv, p), q)))
+                            .add(k.J2.mul(Mdinv).mul(pv).mul_scalar(2));
+  GiNaC::matrix gp = left_annihilator(m.G);
+  GiNaC::matrix E = gp.mul(inner);
+  k.E = E;
+  // Coefficients of p_a p_b.
+  std::vector<ex> eqs;
+  for (unsigned r = 0; r < E.rows(); ++r) {
+    ex num = GiNaC::normal(E(r, 0)).numer().expand();
+    for (unsigned a = 0; a < n; ++a)
+      for (unsigned b = a; b < n; ++b) {
+        ex c = a == b ? num.coeff(p[a], 2) : num.coeff(p[a], 1).coeff(p[b], 1);
+        GiNaC::exmap zero;
+        for (const auto& s : p) zero[s] = 0;
+        c = c.subs(zero).expand();
+        if (!c.is_zero()) eqs.push_back(c);
+      }
+  }
+  const unsigned na = static_cast<unsigned>(k.alpha.size());
+  k.A = GiNaC::matrix(static_cast<unsigned>(eqs.size()), std::max(na, 1u));
+  k.b = GiNaC::matrix(static_cast<unsigned>(eqs.size()), 1);
+  for (unsigned r = 0; r < eqs.size(); ++r) {
+    GiNaC::exmap zero;
+    for (unsigned l = 0; l < na; ++l) {
+      k.A(r, l) = GiNaC::normal(eqs[r].coeff(k.alpha[l], 1));
+      zero[k.alpha[l]] = 0;
+    }
+    k.b(r, 0) = GiNaC::normal(-eqs[r].subs(zero));
+  }
+  if (eqs.empty()) return k;
+  GiNaC::matrix w = na > 0 ? left_annihilator(k.A)
+                           : GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(static_cast<unsigned>(eqs.size())));
+  for (unsigned r = 0; r < w.rows(); ++r) {
+    ex c = 0;
+    for (unsigned i = 0; i < w.cols(); ++i) c += w(r, i) * k.b(i, 0);
+    c = GiNaC::normal(c);
+    if (!expr::vanishes(c)) k.conditions.push_back(c.numer());
+  }
+  return k;
+}
+
+std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& substitution) {
+  GiNaC::lst eqs, vars;
+  for (const auto& a : k.alpha) vars.append(a);
+  for (unsigned r = 0; r < k.A.rows(); ++r) {
+    ex e = -k.b(r, 0).subs(substitution);
+    for (unsigned l = 0; l < k.alpha.size(); ++l) e += k.A(r, l).subs(substitution) * k.alpha[l];
+    e = GiNaC::normal(e).numer();
+    if (!e.is_zero()) eqs.append(e == 0);
+  }
+  if (eqs.nops() == 0) {
+    GiNaC::exmap zero;
+    for (const auto& a : k.alpha) zero[a] = 0;
+    return GiNaC::ex_to<GiNaC::matrix>(GiNaC::ex(k.J2).subs(zero));
+  }
+  ex sol;
+  try {
+    sol = GiNaC::lsolve(eqs, vars);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (sol.nops() == 0) return std::nullopt;
+  GiNaC::exmap zero;
+  for (const auto& a : k.alpha) zero[a] = 0;
+  GiNaC::matrix J = GiNaC::ex_to<GiNaC::matrix>(GiNaC::ex(k.J2).subs(sol).subs(zero));
+  for (unsigned i = 0; i < J.rows(); ++i)
+    for (unsigned j = 0; j < J.cols(); ++j) J(i, j) = GiNaC::normal(J(i, j));
+  return J;
+}
+
+bool kinetic_holds(const Kinetic& k, const GiNaC::exmap& substitution, const GiNaC::matrix& J) {
+  // E is linear in alpha through J2: replace J2's entries by J's.
+  GiNaC::lst eqs, vars;
+  for (const auto& a : k.alpha) vars.append(a);
+  for (unsigned i = 0; i < J.rows(); ++i)
+    for (unsigned j = i + 1; j < J.cols(); ++j) {
+      ex d = (k.J2(i, j) - J(i, j)).expand();
+      // coefficients of p in J2(i,j) - J(i,j) = 0 determine the alphas
+      eqs.append(d == 0);
+    }
+  GiNaC::exmap alpha;
+  try {
+    // J2(i,j) = sum_l alpha p_l: match coefficients of each p_l.
+    for (unsigned i = 0, idx = 0; i < J.rows(); ++i)
+      for (unsigned j = i + 1; j < J.cols(); ++j)
+        for (unsigned l = 0; l < J.rows(); ++l, ++idx) {
+          ex pl = k.J2(i, j).coeff(k.alpha[idx], 1);
+          alpha[k.alpha[idx]] = GiNaC::normal(J(i, j).expand().coeff(pl, 1));
+        }
+  } catch (const std::exception&) {
+    return false;
+  }
+  for (unsigned r = 0; r < k.E.rows(); ++r) {
+    ex e = k.E(r, 0).subs(substitution, GiNaC::subs_options::no_pattern).subs(alpha, GiNaC::subs_options::no_pattern);
+    if (!expr::vanishes(e)) return false;
+  }
+  return true;
+}
+
+}  // namespace idapbc::matching

@@ -1,0 +1,271 @@
+// Mechanical specs: kinetic-energy matching for the unknowns of M_d, then
+// the potential-energy PDE with the solved M_d (see solve_one.hpp).
+//
+// The kinetic-energy conditions of one unknown function f(args) are
+// written as a quasi-linear PDE in (args, f); its first integrals phi give
+// the implicit solution Phi(phi) = 0, and an invariant linear in f gives
+// the explicit family f = (C - B)/A. C is chosen from a short list so that
+// M_d is positive definite at the equilibrium; the choice is reported.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/print.hpp"
+#include "idapbc/matching/kinetic.hpp"
+#include "idapbc/model/model.hpp"
+#include "solve_one.hpp"
+
+namespace idapbc::solution {
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::symbol;
+
+void collect_calls(const ex& e, GiNaC::exset& calls) {
+  for (const auto& c : expr::unknown_function_calls(e))
+    if (!GiNaC::is_a<GiNaC::fderivative>(c)) calls.insert(c);
+}
+
+std::optional<bool> positive_definite(const GiNaC::matrix& M, const model::Model& m) {
+  if (m.equilibrium.empty()) return std::nullopt;
+  GiNaC::exmap point = m.parameter_values;
+  for (const auto& [s, v] : m.equilibrium) point[s] = v.subs(m.parameter_values);
+  std::vector<std::vector<double>> a(M.rows(), std::vector<double>(M.cols()));
+  for (unsigned i = 0; i < M.rows(); ++i)
+    for (unsigned j = 0; j < M.cols(); ++j) {
+      auto v = expr::evaluate(M(i, j), point);
+      if (!v || !std::isfinite(*v)) return std::nullopt;
+      a[i][j] = *v;
+    }
+  return model::min_eigenvalue(a) > 1e-12;
+}
+
+GiNaC::matrix subs_matrix(const GiNaC::matrix& M, const GiNaC::exmap& s) {
+  GiNaC::matrix r(M.rows(), M.cols());
+  for (unsigned i = 0; i < M.rows(); ++i)
+    for (unsigned j = 0; j < M.cols(); ++j) r(i, j) = GiNaC::normal(M(i, j).subs(s));
+  return r;
+}
+
+// Replaces f(args) -> u and D[k](f)(args) -> d_k; nullopt if not first order.
+std::optional<ex> to_symbols(const ex& c, const ex& call, const symbol& u, const std::vector<symbol>& d) {
+  GiNaC::exmap rep;
+  bool ok = true;
+  std::function<void(const ex&)> walk = [&](const ex& e) {
+    if (GiNaC::is_a<GiNaC::fderivative>(e)) {
+      const auto& fd = GiNaC::ex_to<GiNaC::fderivative>(e);
+      if (fd.get_serial() != GiNaC::ex_to<GiNaC::function>(call).get_serial()) {
+        ok = false;
+        return;
+      }
+      GiNaC::paramset ps = fd.derivatives();
+      if (ps.size() != 1) {
+        ok = false;
+        return;
+      }
+      rep[e] = d[*ps.begin()];
+      return;
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) walk(e.op(i));
+  };
+  walk(c);
+  if (!ok) return std::nullopt;
+  ex r = c.subs(rep, GiNaC::subs_options::no_pattern);
+  r = r.subs(call == u, GiNaC::subs_options::no_pattern);
+  if (!expr::unknown_function_calls(r).empty()) return std::nullopt;
+  return r;
+}
+
+}  // namespace
+
+void solve_mechanical(Solution& out, const Deadline& deadline) {
+  const model::Model& m0 = out.pfaffian.matching.model;
+  Kinetic kin;
+  matching::Kinetic km = matching::kinetic_matching(m0);
+  // Keep the factors that carry the unknowns (the rest are nonzero multipliers generically).
+  for (auto& c : km.conditions) {
+    GiNaC::exmap repl;
+    ex f = GiNaC::factor(c.to_polynomial(repl)).subs(repl, GiNaC::subs_options::no_pattern);
+    if (!GiNaC::is_a<GiNaC::mul>(f) && !GiNaC::is_a<GiNaC::power>(f)) continue;
+    ex keep = 1;
+    auto take = [&](const ex& t) {
+      ex b = GiNaC::is_a<GiNaC::power>(t) ? t.op(0) : t;
+      if (!expr::unknown_function_calls(b).empty()) keep *= b;
+    };
+    if (GiNaC::is_a<GiNaC::mul>(f))
+      for (std::size_t i = 0; i < f.nops(); ++i) take(f.op(i));
+    else
+      take(f);
+    if (keep != 1) c = keep.expand();
+  }
+  kin.conditions = km.conditions;
+
+  GiNaC::exset calls;
+  for (unsigned i = 0; i < m0.M_d.rows(); ++i)
+    for (unsigned j = 0; j < m0.M_d.cols(); ++j) collect_calls(m0.M_d(i, j), calls);
+  GiNaC::exmap solved;  // f(args) -> expression, D[k](f)(args) -> derivative
+
+  if (calls.empty()) {
+    if (!kin.conditions.empty()) {
+      kin.status = "incompatible";
+      kin.reason = "M_d does not satisfy the kinetic-energy matching for any J_2 linear in p";
+      out.kinetic = kin;
+      Solved s;
+      s.status = "incompatible";
+      s.reason = kin.reason;
+      s.obstruction = kin.conditions[0];
+      out.solutions.push_back(s);
+      return;
+    }
+    kin.status = "solved";
+  } else if (calls.size() > 1) {
+    kin.status = "unsolved";
+    kin.reason = "M_d contains several unknown functions; only one is solved for";
+  } else {
+    const ex call = *calls.begin();
+    const std::string fname = GiNaC::ex_to<GiNaC::function>(call).get_name();
+    kin.function = fname;
+    std::vector<symbol> args;
+    for (std::size_t i = 0; i < call.nops(); ++i) {
+      if (!GiNaC::is_a<symbol>(call.op(i))) {
+        kin.status = "unsolved";
+        kin.reason = "the unknown function's arguments must be coordinates";
+      } else {
+        args.push_back(GiNaC::ex_to<symbol>(call.op(i)));
+      }
+    }
+    symbol u(fname);
+    std::vector<symbol> d;
+    for (std::size_t k = 0; k < args.size(); ++k) d.emplace_back("d" + std::to_string(k));
+    std::vector<matching::Pde> pdes;
+    for (const auto& c : kin.conditions) {
+      if (!kin.status.empty()) break;
+      auto cs = to_symbols(c, call, u, d);
+      if (!cs) {
+        kin.status = "unsolved";
+        kin.reason = "the kinetic-energy conditions are not first order in " + fname;
+        break;
+      }
+      matching::Pde p;
+      p.unknown = u;
+      p.variables = args;
+      GiNaC::exmap dzero;
+      for (const auto& di : d) dzero[di] = 0;
+      for (const auto& di : d) {
+        ex P = GiNaC::normal(cs->diff(di));
+        if (P.has(d[0]) || (d.size() > 1 && P.has(d[1]))) {
+          kin.status = "unsolved";
+          kin.reason = "the kinetic-energy conditions are not linear in the derivatives of " + fname;
+        }
+        p.coefficients.push_back(P);
+      }
+      p.rhs = GiNaC::normal(-cs->subs(dzero));
+      for (const auto& q : m0.coordinates)
+        if (std::find(args.begin(), args.end(), q) == args.end())
+          for (const auto& e : p.coefficients)
+            if (e.has(q) || p.rhs.has(q)) {
+              kin.status = "unsolved";
+              kin.reason = "the conditions depend on " + q.get_name() + ", which " + fname +
+                           " does not take as an argument";
+            }
+      bool all_zero = true;
+      for (const auto& e : p.coefficients)
+        if (!e.is_zero()) all_zero = false;
+      if (all_zero) {
+        kin.status = "unsolved";
+        kin.reason = "a kinetic-energy condition is algebraic in " + fname;
+      }
+      p.origin = "kinetic-energy matching (J_2 eliminated)";
+      pdes.push_back(p);
+    }
+    if (kin.status.empty() && !pdes.empty()) {
+      std::vector<const matching::Pde*> ptrs;
+      for (const auto& p : pdes) ptrs.push_back(&p);
+      std::vector<pfaffian::System> none;
+      Solved ks = solve_one(ptrs, deadline, none);
+      kin.pde = ks;
+      // An invariant linear in u gives u = (C - B)/A.
+      std::optional<std::pair<ex, ex>> family;
+      for (const auto& inv : ks.invariants) {
+        if (!inv.value.has(u)) continue;
+        ex A = GiNaC::normal(inv.value.diff(u));
+        if (A.has(u)) continue;
+        ex B = GiNaC::normal(inv.value - A * u);
+        if (B.has(u)) continue;
+        family = std::make_pair(A, B);
+        break;
+      }
+      if (ks.status != "solved" || !family) {
+        kin.status = "unsolved";
+        kin.reason = "no first integral of the kinetic-energy PDE is linear in " + fname;
+      } else {
+        symbol C("C");
+        ex fam = GiNaC::normal((C - family->second) / family->first);
+        kin.family = fname + " = " + expr::print(fam) + " (C constant)";
+        for (int cv : {0, 1, -1, 2, -2, 10, -10}) {
+          ex uc = GiNaC::normal(fam.subs(C == cv));
+          if (uc.is_zero()) continue;
+          GiNaC::exmap sub;
+          sub[call] = uc;
+          for (std::size_t k = 0; k < args.size(); ++k) {
+            GiNaC::paramset ps{static_cast<unsigned>(k)};
+            sub[GiNaC::fderivative(GiNaC::ex_to<GiNaC::function>(call).get_serial(), ps,
+                                   GiNaC::exvector(call.begin(), call.end()))] = uc.diff(args[k]);
+          }
+          // Substituted back into every kinetic-energy condition.
+          bool ok = true;
+          for (const auto& c : kin.conditions) ok = ok && expr::vanishes(c.subs(sub, GiNaC::subs_options::no_pattern));
+          if (!ok) continue;
+          GiNaC::matrix Md = subs_matrix(m0.M_d, sub);
+          if (expr::vanishes(Md.determinant())) continue;
+          auto pd = positive_definite(Md, m0);
+          if (pd && !*pd) continue;
+          solved = sub;
+          kin.solution = uc;
+          kin.M_d_positive = pd;
+          kin.choice = fmt::format("C = {}: {}", cv,
+                                   pd ? "the smallest |C| in {0, 1, -1, 2, -2, 10, -10} with M_d positive definite at the equilibrium"
+                                      : "M_d nonsingular (no equilibrium given: positive definiteness not checked)");
+          break;
+        }
+        kin.status = kin.solution ? "solved" : "unsolved";
+        if (!kin.solution) kin.reason = "no constant C in the family gives a nonsingular, positive definite M_d";
+      }
+    } else if (kin.status.empty()) {
+      kin.status = "unsolved";
+      kin.reason = "no kinetic-energy condition constrains " + fname;
+    }
+  }
+
+  if (kin.status != "solved") {
+    out.kinetic = kin;
+    Solved s;
+    s.status = "unsolved";
+    s.reason = "kinetic-energy matching: " + kin.reason;
+    s.unknown = out.pfaffian.matching.unknown;
+    s.variables = m0.coordinates;
+    out.solutions.push_back(s);
+    return;
+  }
+  // The model with the solved M_d, and its potential-energy PDE.
+  model::Model m1 = m0;
+  m1.M_d = subs_matrix(m0.M_d, solved);
+  m1.Md_Minv = subs_matrix(m0.Md_Minv, solved);
+  kin.M_d = m1.M_d;
+  if (!kin.M_d_positive) kin.M_d_positive = positive_definite(m1.M_d, m1);
+  kin.J_2 = matching::solve_J2(km, solved);
+  kin.verified = kin.J_2 && matching::kinetic_holds(km, solved, *kin.J_2);
+  if (!kin.verified) {
+    kin.status = "unsolved";
+    kin.reason = "the kinetic-energy matching did not verify with the solved M_d and J_2";
+  }
+  out.pfaffian = pfaffian::derive_pfaffian(matching::derive_matching(m1));
+  std::vector<const matching::Pde*> ptrs;
+  for (const auto& e : out.pfaffian.matching.pdes) ptrs.push_back(&e);
+  if (!ptrs.empty()) out.solutions.push_back(solve_one(ptrs, deadline, out.pfaffian.systems));
+  out.kinetic = kin;
+}
+
+}  // namespace idapbc::solution

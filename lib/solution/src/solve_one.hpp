@@ -1,0 +1,17 @@
+// Internal to the solution stage: the solver of one unknown's PDEs, and
+// the mechanical (kinetic, then potential energy) flow.
+#pragma once
+
+#include "idapbc/solution/solution.hpp"
+
+namespace idapbc::solution {
+
+Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& deadline,
+                 std::vector<pfaffian::System>& systems);
+
+// Kinetic-energy matching solved for the unknowns of M_d, then the
+// potential-energy PDE with the solved M_d. Fills out.kinetic, out.solutions
+// and replaces out.pfaffian by the potential-energy PDE's.
+void solve_mechanical(Solution& out, const Deadline& deadline);
+
+}  // namespace idapbc::solution
