@@ -23,6 +23,18 @@ foreach(spec IN LISTS shipped_specs unseen_specs)
   add_test(NAME golden.${stem}
            COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_pdes.py --idapbc ${BIN} ${spec})
 endforeach()
+# Solutions: every answer substituted back by an independent SymPy/mpmath
+# check (a wrong 'verified' claim fails), statuses against the specs' expect.
+file(GLOB pde_specs ${SRC}/specs/pde/*.yaml)
+file(GLOB probe_specs ${SRC}/tests/golden/probe/*.yaml)
+foreach(spec IN LISTS shipped_specs pde_specs unseen_specs probe_specs)
+  get_filename_component(stem ${spec} NAME_WE)
+  add_test(NAME solve.${stem}
+           COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_solution.py --idapbc ${BIN} ${spec})
+endforeach()
+add_test(NAME solve.checker_can_fail
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_solution.py --self-test --idapbc ${BIN})
+
 add_test(NAME golden.checker_can_fail
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/test_check_pdes.py)
 add_test(NAME golden.paper_errata

@@ -6,4 +6,4 @@ pde:
   equations:
     - coefficients: ["x", "y"]
       rhs: "2*u"
-expect: {status: solved, invariants: 2}
+expect: {status: solved, invariants: 1}

@@ -19,7 +19,11 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 CHECK = os.path.join(HERE, "check_pdes.py")
 FAKE = os.path.join(HERE, "fake_idapbc.py")
 BINARY = os.path.join(ROOT, "build", "apps", "idapbc", "idapbc")
-SPECS = sorted(glob.glob(os.path.join(ROOT, "specs", "*.yaml")))
+PAPER = {"maglev", "mems_switch", "food_chain", "food_chain_alt", "pendubot", "cable_spatial",
+         "cable_planar"}
+# The paper's seven specs (the fake binary knows their PDEs by hand).
+SPECS = sorted(p for p in glob.glob(os.path.join(ROOT, "specs", "*.yaml"))
+               if os.path.splitext(os.path.basename(p))[0] in PAPER)
 
 
 def run(args, perturb=None):

@@ -464,7 +464,11 @@ std::string general_solution(const Solved& s, expr::Style style) {
   const ex& p = *s.particular;
   if (s.invariants.empty()) return expr::print(p, style) + " + C";
   if (p.is_zero()) return phi;
-  if (expr::leading_minus(p)) return phi + " - " + expr::print(-p, style);
+  if (expr::leading_minus(p)) {
+    std::string q = expr::print(-p, style);
+    if (GiNaC::is_a<GiNaC::add>(-p)) q = style == expr::Style::latex ? "\\left(" + q + "\\right)" : "(" + q + ")";
+    return phi + " - " + q;
+  }
   return phi + " + " + expr::print(p, style);
 }
 

@@ -1,5 +1,6 @@
 // The solution stage: statuses, closure, compatibility, verification.
 #include "helpers.hpp"
+#include "idapbc/expr/parse.hpp"
 
 using namespace idapbc;
 
@@ -69,4 +70,24 @@ TEST(Solve, TimeoutIsReported) {
   Deadline past(1e-9);
   auto s = solution::solve(p, past);
   EXPECT_TRUE(s.timed_out());
+}
+
+// Regression: a particular solution that is a sum with a leading minus was
+// printed as "Phi(...) - a - b" instead of "Phi(...) - (a + b)".
+TEST(Regression, GeneralSolutionSubtractsWholeSum) {
+  auto s = solve("name: t\npde:\n  variables: [x, y]\n  equations:\n    - coefficients: [1, 1]\n      rhs: \"-u - x*y\"\n");
+  const auto& r = s.solutions[0];
+  ASSERT_EQ(r.status, "solved");
+  std::string g = solution::general_solution(r);
+  // Parse back with Phi replaced by 0: must equal the particular solution.
+  auto p = pipeline::run_pdes({"t.yaml", "name: t\npde:\n  variables: [x, y]\n  equations:\n    - coefficients: [1, 1]\n      rhs: \"0\"\n"});
+  std::string expr_text = g;
+  std::size_t at = expr_text.find("Phi(x - y)");
+  ASSERT_NE(at, std::string::npos) << g;
+  expr_text.replace(at, 10, "0");
+  GiNaC::ex back = expr::parse(expr_text, p.matching.model.spec.symbols, {"g", 1, 1, ""});
+  GiNaC::exmap same;
+  for (std::size_t i = 0; i < r.variables.size(); ++i)
+    same[p.matching.model.spec.symbols.find(r.variables[i].get_name())->value] = r.variables[i];
+  EXPECT_TRUE(expr::vanishes(back.subs(same) - *r.particular)) << g;
 }
