@@ -20,8 +20,11 @@ constexpr std::size_t kMaxBasis = 90;
 // The generators of the ansatz and the rules to differentiate them.
 class AtomSpace {
  public:
-  AtomSpace(const std::vector<symbol>& x, const std::vector<ex>& exprs) : x_(x) {
-    for (const auto& v : x) gens_.push_back(v);
+  // `polynomial` says which variables are also polynomial generators.
+  AtomSpace(const std::vector<symbol>& x, const std::vector<ex>& exprs, const std::vector<bool>& polynomial)
+      : x_(x) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (polynomial[i]) gens_.push_back(x[i]);
     for (const auto& e : exprs) collect(expr::merge_exp(expr::expand_trig(e)));
     finish();
   }
@@ -234,15 +237,41 @@ void collect_monomials(const ex& p, const std::vector<symbol>& gens,
 }
 
 // Solves sum_k c_k L_a b_k = f_a; returns u with free c's (or nullopt if inconsistent).
+// True if v occurs in e, and only inside the arguments of sin/cos/tan.
+bool only_angle(const ex& e, const symbol& v) {
+  if (GiNaC::is_a<GiNaC::function>(e)) {
+    const std::string n = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    if (n == "sin" || n == "cos" || n == "tan") return true;
+  }
+  if (e == v) return false;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (e.op(i).has(v) && !only_angle(e.op(i), v)) return false;
+  return true;
+}
+
 std::optional<std::pair<ex, GiNaC::lst>> solve(const std::vector<Operator>& ops,
                                               const std::vector<ex>& rhs,
                                               const std::vector<symbol>& x, int degree,
-                                              const Deadline& deadline, bool homogeneous) {
+                                              const Deadline& deadline, bool homogeneous,
+                                              bool angles_polynomial) {
   std::vector<ex> all;
   for (const auto& op : ops)
     for (const auto& c : op.coefficients) all.push_back(c);
   for (const auto& r : rhs) all.push_back(r);
-  AtomSpace space(x, all);
+  std::vector<bool> polynomial(x.size(), true);
+  if (!angles_polynomial)
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      bool angle = true, occurs = false;
+      for (const auto& e : all)
+        if (e.has(x[i])) {
+          occurs = true;
+          angle = angle && only_angle(e, x[i]);
+        }
+      polynomial[i] = !(occurs && angle);
+    }
+  if (!angles_polynomial && std::find(polynomial.begin(), polynomial.end(), false) == polynomial.end())
+    return std::nullopt;  // no angles: the same as the full basis
+  AtomSpace space(x, all, polynomial);
   if (!space.ok()) return std::nullopt;
   std::vector<std::vector<ex>> P(ops.size());
   std::vector<ex> F(ops.size());
@@ -325,7 +354,7 @@ std::vector<GiNaC::ex> ansatz_invariants(const std::vector<Operator>& ops,
                                          const std::vector<GiNaC::symbol>& x, int degree,
                                          const Deadline& deadline) {
   std::vector<ex> out;
-  auto r = solve(ops, std::vector<ex>(ops.size(), 0), x, degree, deadline, true);
+  auto r = solve(ops, std::vector<ex>(ops.size(), 0), x, degree, deadline, true, true);
   if (!r) return out;
   const auto& [u, free] = *r;
   for (const auto& c : free) {
@@ -343,8 +372,8 @@ std::vector<GiNaC::ex> ansatz_invariants(const std::vector<Operator>& ops,
 std::optional<GiNaC::ex> ansatz_particular(const std::vector<Operator>& ops,
                                            const std::vector<GiNaC::ex>& rhs,
                                            const std::vector<GiNaC::symbol>& x, int degree,
-                                           const Deadline& deadline) {
-  auto r = solve(ops, rhs, x, degree, deadline, false);
+                                           const Deadline& deadline, bool angles_polynomial) {
+  auto r = solve(ops, rhs, x, degree, deadline, false, angles_polynomial);
   if (!r) return std::nullopt;
   GiNaC::exmap zero;
   for (const auto& c : r->second) zero[c] = 0;

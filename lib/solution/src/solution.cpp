@@ -170,12 +170,14 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
     if (!expr::vanishes(r)) homogeneous = false;
   if (homogeneous) return std::make_pair(ex(0), std::string("homogeneous equations"));
   if (auto d = direct_particular(chk)) return d;
-  for (int deg = 1; deg <= 4; ++deg) {
-    deadline.check();
-    auto u = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline);
-    if (u && chk.holds(*u, false))
-      return std::make_pair(*u, "undetermined coefficients, degree " + std::to_string(deg));
-  }
+  // Angles through sin/cos only first (a smaller basis), then with polynomial terms too.
+  for (bool angles_polynomial : {false, true})
+    for (int deg = 1; deg <= 4; ++deg) {
+      deadline.check();
+      auto u = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, angles_polynomial);
+      if (u && chk.holds(*u, false))
+        return std::make_pair(*u, "undetermined coefficients, degree " + std::to_string(deg));
+    }
   return std::nullopt;
 }
 

@@ -26,10 +26,12 @@ std::vector<GiNaC::ex> ansatz_invariants(const std::vector<Operator>& ops,
                                          const std::vector<GiNaC::symbol>& x, int degree,
                                          const Deadline& deadline);
 
-// A solution of X_a u = f_a for all a of total degree <= degree, if one exists.
+// A solution of X_a u = f_a for all a of total degree <= degree, if one
+// exists. Without `angles_polynomial`, variables that occur only inside
+// sin/cos/tan enter through their sines and cosines alone (a smaller basis).
 std::optional<GiNaC::ex> ansatz_particular(const std::vector<Operator>& ops,
                                            const std::vector<GiNaC::ex>& rhs,
                                            const std::vector<GiNaC::symbol>& x, int degree,
-                                           const Deadline& deadline);
+                                           const Deadline& deadline, bool angles_polynomial = true);
 
 }  // namespace idapbc::integrals
