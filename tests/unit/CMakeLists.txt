@@ -4,7 +4,7 @@ add_executable(unit_tests
   expr/test_parse.cpp expr/test_algebra.cpp expr/test_print.cpp
   spec/test_read_spec.cpp
   model/test_model.cpp
-  matching/test_matching.cpp
+  matching/test_matching.cpp matching/test_kinetic.cpp
   pfaffian/test_pfaffian.cpp
   integrals/test_quadrature.cpp integrals/test_ode.cpp integrals/test_ansatz.cpp
   solution/test_solution.cpp
