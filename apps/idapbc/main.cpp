@@ -51,16 +51,16 @@ int run_pdes(const Options& o) {
 int run_solve(const Options& o) {
   const auto source = idapbc::spec::read_source(o.spec);
   const auto result = idapbc::pipeline::run_solve(source, idapbc::Deadline(o.timeout));
-  for (const auto& w : result.pfaffian.matching.model.diagnostics.warnings)
-    std::cerr << w.format() << "\n";
+  const auto& sol = result.solution;
+  for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
   std::string text;
-  if (o.format == "json") text = idapbc::emit::solution_json(result).dump(2);
-  else if (o.format == "latex") text = idapbc::emit::solution_latex(result, o.standalone);
-  else text = idapbc::emit::solution_text(result);
+  if (o.format == "json") text = idapbc::emit::solution_json(sol, result.controller).dump(2);
+  else if (o.format == "latex") text = idapbc::emit::solution_latex(sol, o.standalone);
+  else text = idapbc::emit::solution_text(sol, result.controller);
   int rc = write_output(o, text);
   if (rc != 0) return rc;
-  if (result.timed_out()) return code(ExitCode::timeout);
-  return result.status() == "solved" ? code(ExitCode::ok) : code(ExitCode::not_solved);
+  if (sol.timed_out()) return code(ExitCode::timeout);
+  return sol.status() == "solved" ? code(ExitCode::ok) : code(ExitCode::not_solved);
 }
 
 void common_options(CLI::App* cmd, Options& o) {

@@ -19,7 +19,7 @@ std::string vars_of(const solution::Solved& s) {
 
 }  // namespace
 
-nlohmann::json solution_json(const solution::Solution& sol) {
+nlohmann::json solution_json(const solution::Solution& sol, const std::optional<control::Controller>& c) {
   nlohmann::json j = pdes_json(sol.pfaffian);
   // The Pfaffian combinations with their curl test values.
   for (std::size_t i = 0; i < sol.pfaffian.systems.size(); ++i) {
@@ -97,11 +97,21 @@ nlohmann::json solution_json(const solution::Solution& sol) {
     if (!sol.solutions.empty() && sol.solutions.back().status != "unsolved" && sol.solutions.back().particular)
       j["V_d"] = solution::general_solution(sol.solutions.back());
   }
+  if (c && !c->u.empty()) {
+    j["H_d"] = to_string(c->H_d);
+    nlohmann::json cj;
+    cj["u"] = nlohmann::json::array();
+    for (const auto& u : c->u) cj["u"].push_back(to_string(u));
+    cj["closed_loop_verified"] = c->closed_loop_verified;
+    if (c->closed_loop_verified) cj["verified_by"] = c->verified_by;
+    cj["Phi"] = "free: any smooth function of the invariants (choose it for a strict minimum at x*)";
+    j["controller"] = cj;
+  }
   j["timing_ms"] = sol.milliseconds;
   return j;
 }
 
-std::string solution_text(const solution::Solution& sol) {
+std::string solution_text(const solution::Solution& sol, const std::optional<control::Controller>& c) {
   std::ostringstream os;
   os << pdes_text(sol.pfaffian);
   for (const auto& s : sol.solutions) {
@@ -127,6 +137,11 @@ std::string solution_text(const solution::Solution& sol) {
     if (k.solution) os << "  chosen: " << k.function << " = " << to_string(*k.solution) << "  [" << k.choice << "]\n";
     if (k.M_d_positive) os << "  M_d positive definite at the equilibrium: " << (*k.M_d_positive ? "yes" : "no") << "\n";
     if (k.status == "solved") os << "  verified (for all p, with J_2): " << (k.verified ? "yes" : "no") << "\n";
+  }
+  if (c && !c->u.empty()) {
+    os << "H_d = " << to_string(c->H_d) << "\n";
+    for (std::size_t i = 0; i < c->u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(c->u[i]) << "\n";
+    os << "closed loop = target: " << (c->closed_loop_verified ? "yes (" + c->verified_by + ")" : "no") << "\n";
   }
   os << fmt::format("time: {:.1f} ms\n", sol.milliseconds);
   return os.str();

@@ -81,8 +81,27 @@ GiNaC::ex normal_form(const GiNaC::ex& e) {
   }
 }
 
+// Unknown function calls with their arguments in normal form, so that
+// f(a + b) and f(b + a + 0*x) are one call (one random value).
+struct CallArgNormalizer : GiNaC::map_function {
+  GiNaC::ex operator()(const GiNaC::ex& e) override {
+    if (GiNaC::is_a<GiNaC::function>(e) && !is_builtin_function(e)) {
+      GiNaC::exvector args;
+      for (std::size_t i = 0; i < e.nops(); ++i) args.push_back(GiNaC::normal(e.op(i)).expand());
+      if (GiNaC::is_a<GiNaC::fderivative>(e)) {
+        const auto& fd = GiNaC::ex_to<GiNaC::fderivative>(e);
+        return GiNaC::fderivative(fd.get_serial(), fd.derivatives(), args);
+      }
+      return GiNaC::function(GiNaC::ex_to<GiNaC::function>(e).get_serial(), args);
+    }
+    return e.map(*this);
+  }
+};
+
 // Zero at 20 random points (50 digits)? Points with poles are skipped.
-bool numerically_zero(const GiNaC::ex& n) {
+bool numerically_zero_impl(const GiNaC::ex& n0) {
+  CallArgNormalizer norm;
+  const GiNaC::ex n = norm(n0);
   GiNaC::exset symbols, calls;
   collect(n, symbols, calls);
   DigitsGuard digits(50);
@@ -93,9 +112,11 @@ bool numerically_zero(const GiNaC::ex& n) {
   for (int attempt = 0; attempt < 30 && zeros < 20; ++attempt) {
     GiNaC::exmap point;
     for (const auto& s : symbols) point[s] = GiNaC::numeric(pick(rng), 1000);
-    for (const auto& c : calls) point[c] = GiNaC::numeric(pick(rng), 1000);
+    GiNaC::exmap at_calls;  // calls first: subs() substitutes inside arguments before matching
+    for (const auto& c : calls) at_calls[c] = GiNaC::numeric(pick(rng), 1000);
     try {
-      GiNaC::ex v = GiNaC::evalf(n.subs(point, GiNaC::subs_options::no_pattern));
+      GiNaC::ex v = GiNaC::evalf(n.subs(at_calls, GiNaC::subs_options::no_pattern)
+                                     .subs(point, GiNaC::subs_options::no_pattern));
       if (!GiNaC::is_a<GiNaC::numeric>(v)) return false;
       if (GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) > tol) return false;
       ++zeros;
@@ -112,7 +133,15 @@ std::string zero_evidence(const GiNaC::ex& e) {
   if (e.is_zero()) return "symbolic";
   GiNaC::ex n = normal_form(e);
   if (n.is_zero()) return "symbolic";
-  return numerically_zero(n) ? "numeric" : "";
+  return numerically_zero_impl(n) ? "numeric" : "";
+}
+
+bool numerically_zero(const GiNaC::ex& e) { return e.is_zero() || numerically_zero_impl(e); }
+
+std::size_t tree_size(const GiNaC::ex& e, std::size_t cap) {
+  std::size_t n = 0;
+  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end() && n < cap; ++it) ++n;
+  return n;
 }
 
 bool vanishes(const GiNaC::ex& e) { return !zero_evidence(e).empty(); }

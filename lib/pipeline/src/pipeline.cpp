@@ -15,11 +15,14 @@ pfaffian::Pfaffian run_pdes(const spec::SourceText& source) {
   return pfaffian::derive_pfaffian(pdes);
 }
 
-solution::Solution run_solve(const spec::SourceText& source, const Deadline& deadline) {
+Solved run_solve(const spec::SourceText& source, const Deadline& deadline) {
   // 1-4. as above.
   pfaffian::Pfaffian p = run_pdes(source);
   // 5. First integrals, particular solution, verification by substitution.
-  return solution::solve(p, deadline);
+  solution::Solution s = solution::solve(p, deadline);
+  // 6. H_d and the feedback law with Phi symbolic; the closed loop checked.
+  auto c = control::build_controller(s, deadline);
+  return {std::move(s), std::move(c)};
 }
 
 }  // namespace idapbc::pipeline

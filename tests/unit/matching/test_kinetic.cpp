@@ -1,9 +1,147 @@
-// Kinetic-energy matching (placeholder until filled; see helper).
+// Kinetic-energy matching: kinetic_matching / solve_J2 / kinetic_holds, and the
+// mechanical branch of solution::solve. Expected values were derived
+// independently with SymPy (eliminating J_2 from eq. 4a by hand).
+#include <cmath>
+
 #include "helpers.hpp"
 #include "idapbc/matching/kinetic.hpp"
+#include "idapbc/model/model.hpp"
+#include "idapbc/solution/solution.hpp"
+
+using namespace idapbc;
+
+namespace {
+
+solution::Solution solve(const std::string& y) {
+  return solution::solve(pipeline::run_pdes({"t.yaml", y}), Deadline(30));
+}
+
+model::Model model_of(const std::string& y) { return model::build_model(test::read(y)); }
+
+// The derived problem and its solution, sharing one set of symbols (a second
+// parse of the same text would create different GiNaC symbols).
+struct Run {
+  pfaffian::Pfaffian p;
+  solution::Solution s;
+  const model::Model& model() const { return p.matching.model; }
+};
+Run run(const std::string& y) {
+  Run r{pipeline::run_pdes({"t.yaml", y}), {}};
+  r.s = solution::solve(r.p, Deadline(30));
+  return r;
+}
+
+GiNaC::ex sym_of(const model::Model& m, const std::string& name) { return test::sym(m.spec, name); }
+
+// f(args) -> value and D[k](f)(args) -> d value / d args[k], for the single
+// unknown function call found in `e`.
+GiNaC::exmap substitution_for(const GiNaC::ex& call, const GiNaC::ex& value) {
+  GiNaC::exmap sub;
+  sub[call] = value;
+  const auto& fn = GiNaC::ex_to<GiNaC::function>(call);
+  for (std::size_t k = 0; k < call.nops(); ++k) {
+    GiNaC::paramset ps{static_cast<unsigned>(k)};
+    sub[GiNaC::fderivative(fn.get_serial(), ps, GiNaC::exvector(call.begin(), call.end()))] =
+        value.diff(GiNaC::ex_to<GiNaC::symbol>(call.op(k)));
+  }
+  return sub;
+}
+
+GiNaC::ex the_call(const GiNaC::matrix& Md) {
+  GiNaC::exset calls;
+  for (unsigned i = 0; i < Md.rows(); ++i)
+    for (unsigned j = 0; j < Md.cols(); ++j)
+      for (const auto& c : expr::unknown_function_calls(Md(i, j)))
+        if (!GiNaC::is_a<GiNaC::fderivative>(c)) calls.insert(c);
+  EXPECT_EQ(calls.size(), 1u);
+  return calls.empty() ? GiNaC::ex(0) : *calls.begin();
+}
+
+// M evaluated at the equilibrium with the parameter values, as numbers.
+std::vector<std::vector<double>> numeric_at_equilibrium(const GiNaC::matrix& M, const model::Model& m) {
+  GiNaC::exmap point = m.parameter_values;
+  for (const auto& [s, v] : m.equilibrium) point[s] = v.subs(m.parameter_values);
+  std::vector<std::vector<double>> a(M.rows(), std::vector<double>(M.cols(), NAN));
+  for (unsigned i = 0; i < M.rows(); ++i)
+    for (unsigned j = 0; j < M.cols(); ++j) {
+      auto v = expr::evaluate(M(i, j), point);
+      EXPECT_TRUE(v.has_value()) << M(i, j);
+      if (v) a[i][j] = *v;
+    }
+  return a;
+}
+
+// Sylvester's criterion (2x2 or 3x3): all leading principal minors > 0.
+bool positive_definite(const std::vector<std::vector<double>>& a) {
+  const std::size_t n = a.size();
+  if (!(a[0][0] > 1e-12)) return false;
+  double d2 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+  if (!(d2 > 1e-12)) return false;
+  if (n == 2) return std::fabs(a[0][1] - a[1][0]) < 1e-9;
+  double d3 = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+              a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  return d3 > 1e-12;
+}
+
+bool all_conditions_vanish(const std::vector<GiNaC::ex>& cs, const GiNaC::exmap& sub) {
+  for (const auto& c : cs)
+    if (!expr::vanishes(c.subs(sub, GiNaC::subs_options::no_pattern))) return false;
+  return true;
+}
+
+GiNaC::matrix zero_matrix(unsigned n) { return GiNaC::matrix(n, n); }
+
+// A pendubot-like arm (first joint actuated) in physical parameters, with
+// M_d M^-1 = [[kappa, l2], [f(q2), -f(q2)]] and l2 from the symmetry of M_d.
+// SymPy: the KE condition is (f cos q2)' * (algebraic factor) = 0, so the
+// family is f = C/cos(q2), and M_d22 = C m2 L1 lc2.
+const char* kArm = R"Y(name: arm
+parameters: {m1: 1.0, m2: 0.5, L1: 1.0, lc1: 0.5, lc2: 0.5, I1: 0.1, I2: 0.05, g: 9.81, kappa: 10.0}
+assume:
+  positive: [m1, m2, L1, lc1, lc2, I1, I2, g, kappa]
+unknowns:
+  f: [q2]
+let:
+  d11: "m1*lc1^2 + m2*(L1^2 + lc2^2 + 2*L1*lc2*cos(q2)) + I1 + I2"
+  d12: "m2*(lc2^2 + L1*lc2*cos(q2)) + I2"
+  d22: "m2*lc2^2 + I2"
+  l2: "(f(q2)*(d11 - d12) - kappa*d12)/d22"
+mechanical:
+  q: [q1, q2]
+  M: [[d11, d12], [d12, d22]]
+  V: "(m1*lc1 + m2*L1)*g*cos(q1) + m2*lc2*g*cos(q1 + q2)"
+  G: [[1], [0]]
+design:
+  Md_Minv: [[kappa, l2], ["f(q2)", "-f(q2)"]]
+  equilibrium: {q1: 0, q2: 0}
+)Y";
+
+// A point mass with M = m I3 and two inputs, G_perp ~ [0, -z, y] (the spatial
+// cable robot's annihilator, other M_d). With M_d22 = y^2 + k1, M_d33 = z^2 + k2 the
+// KE condition in h = M_d23(y, z) is quasi-linear; SymPy: h = y z + c0 solves it for
+// every constant c0 (in general, for G_perp ~ [0, -z, gamma y]: h = c y z + c0 with
+// M_d22 = c gamma y^2 + k1, M_d33 = (c/gamma) z^2 + k2), and a second first integral is
+// k2 y^2 + k1 z^2 + 2 y^2 z^2 - 2 (h - y z) y z + ... (polynomial, found by ansatz).
+const char* kPointMass = R"Y(name: pm
+parameters: {m: 2.0, g: 9.81, k0: 3.0, k1: 1.5, k2: 0.5}
+assume:
+  positive: [m, g, k0, k1, k2]
+unknowns:
+  h: [y, z]
+mechanical:
+  q: [x, y, z]
+  M: [[m, 0, 0], [0, m, 0], [0, 0, m]]
+  V: "m*g*y"
+  G: [[1, 0], [0, y], [0, z]]
+design:
+  M_d: [[k0, 0, 0], [0, "y^2 + k1", "h(y, z)"], [0, "h(y, z)", "z^2 + k2"]]
+  equilibrium: {x: 0, y: -1, z: 0}
+)Y";
+
+}  // namespace
 
 TEST(Kinetic, ConstantInertiaNeedsNoCondition) {
-  auto m = idapbc::model::build_model(idapbc::test::read(R"Y(name: t
+  auto m = model_of(R"Y(name: t
 mechanical:
   q: [q1, q2]
   M: [[2, 1], [1, 1]]
@@ -11,7 +149,264 @@ mechanical:
   G: [[1], [0]]
 design:
   M_d: [[3, 1], [1, 2]]
-)Y"));
-  auto k = idapbc::matching::kinetic_matching(m);
+)Y");
+  auto k = matching::kinetic_matching(m);
   EXPECT_TRUE(k.conditions.empty());
+  // Everything is constant: J_2 = 0 and the matching holds for all p.
+  auto J = matching::solve_J2(k, {});
+  ASSERT_TRUE(J);
+  for (unsigned i = 0; i < J->rows(); ++i)
+    for (unsigned j = 0; j < J->cols(); ++j) EXPECT_TRUE(expr::vanishes((*J)(i, j))) << (*J)(i, j);
+  EXPECT_TRUE(matching::kinetic_holds(k, {}, *J));
+}
+
+TEST(Kinetic, ConstantInertiaSolveReportsVerifiedKinetic) {
+  auto s = solve(R"Y(name: t
+mechanical:
+  q: [q1, q2]
+  M: [[2, 1], [1, 1]]
+  V: "cos(q1)"
+  G: [[1], [0]]
+design:
+  M_d: [[3, 1], [1, 2]]
+)Y");
+  ASSERT_TRUE(s.kinetic);
+  EXPECT_EQ(s.kinetic->status, "solved");
+  EXPECT_TRUE(s.kinetic->verified);
+  EXPECT_TRUE(s.kinetic->conditions.empty());
+  // PE-PDE: G_perp M_d M^-1 grad V_d = G_perp grad V, one nontrivial equation in 2 variables.
+  ASSERT_EQ(s.solutions.size(), 1u);
+  EXPECT_EQ(s.solutions[0].invariants.size(), 1u);
+  EXPECT_EQ(s.status(), "solved");
+}
+
+TEST(Kinetic, StateDependentMdCompatibleNeedsNonzeroJ2) {
+  // M = I, G_perp = [0, 1], M_d = [[2, sin q1], [sin q1, 3]]: SymPy finds b in the
+  // column space of A, so there is no condition; but J_2 = 0 does not work.
+  auto m = model_of(R"Y(name: t
+mechanical:
+  q: [q1, q2]
+  M: [[1, 0], [0, 1]]
+  V: "cos(q2)"
+  G: [[1], [0]]
+design:
+  M_d: [[2, "sin(q1)"], ["sin(q1)", 3]]
+)Y");
+  auto k = matching::kinetic_matching(m);
+  EXPECT_TRUE(k.conditions.empty());
+  EXPECT_EQ(k.alpha.size(), 2u);  // one skew entry, linear in p1, p2
+  auto J = matching::solve_J2(k, {});
+  ASSERT_TRUE(J);
+  EXPECT_FALSE(expr::vanishes((*J)(0, 1)));
+  EXPECT_TRUE(expr::vanishes((*J)(0, 1) + (*J)(1, 0)));
+  EXPECT_TRUE(matching::kinetic_holds(k, {}, *J));
+  EXPECT_FALSE(matching::kinetic_holds(k, {}, zero_matrix(2)));
+}
+
+TEST(Kinetic, GivenMdThatCannotMatchIsIncompatible) {
+  // M = I, G_perp = [0, 1], M_d = diag(2, 2 + cos q2): with J_2 eliminated the
+  // condition is proportional to sin(q2) (SymPy), not identically zero.
+  const std::string y = R"Y(name: t
+mechanical:
+  q: [q1, q2]
+  M: [[1, 0], [0, 1]]
+  V: "cos(q2)"
+  G: [[1], [0]]
+design:
+  M_d: [[2, 0], [0, "2 + cos(q2)"]]
+  equilibrium: {q1: 0, q2: 0}
+)Y";
+  auto m = model_of(y);
+  auto k = matching::kinetic_matching(m);
+  ASSERT_EQ(k.conditions.size(), 1u);
+  GiNaC::ex q2 = sym_of(m, "q2");
+  EXPECT_FALSE(expr::vanishes(k.conditions[0]));
+  // It vanishes at q2 = 0 (sin factor) but not at q2 = 1.
+  EXPECT_TRUE(expr::vanishes(k.conditions[0].subs(q2 == 0)));
+  EXPECT_FALSE(expr::vanishes(k.conditions[0].subs(q2 == 1)));
+  EXPECT_FALSE(matching::solve_J2(k, {}));
+  EXPECT_FALSE(matching::kinetic_holds(k, {}, zero_matrix(2)));
+
+  auto s = solve(y);
+  ASSERT_TRUE(s.kinetic);
+  EXPECT_EQ(s.kinetic->status, "incompatible");
+  EXPECT_FALSE(s.kinetic->verified);
+  EXPECT_EQ(s.status(), "incompatible");
+  ASSERT_FALSE(s.solutions.empty());
+  ASSERT_TRUE(s.solutions[0].obstruction);
+  EXPECT_FALSE(expr::vanishes(*s.solutions[0].obstruction));
+}
+
+TEST(Kinetic, PendubotLikeArmSolvedForF) {
+  auto r = run(kArm);
+  const auto& m = r.model();
+  const auto& s = r.s;
+  auto km = matching::kinetic_matching(m);
+  ASSERT_FALSE(km.conditions.empty());
+  GiNaC::ex q2 = sym_of(m, "q2");
+  GiNaC::ex call = the_call(m.M_d);
+  // Independent family f = C/cos(q2) satisfies every condition, f = 1 does not.
+  EXPECT_TRUE(all_conditions_vanish(km.conditions, substitution_for(call, 7 / cos(q2))));
+  EXPECT_FALSE(all_conditions_vanish(km.conditions, substitution_for(call, GiNaC::ex(1))));
+
+  ASSERT_TRUE(s.kinetic);
+  const auto& kin = *s.kinetic;
+  EXPECT_EQ(kin.status, "solved") << kin.reason;
+  EXPECT_EQ(kin.function, "f");
+  ASSERT_TRUE(kin.solution);
+  const GiNaC::ex f = *kin.solution;
+  EXPECT_FALSE(expr::vanishes(f));
+  // f cos(q2) is constant (the family C/cos q2).
+  EXPECT_TRUE(expr::vanishes((f * cos(q2)).diff(GiNaC::ex_to<GiNaC::symbol>(q2))));
+  // The solution substituted into the tool's own KE conditions and into ours.
+  GiNaC::exmap sub = substitution_for(call, f);
+  EXPECT_TRUE(all_conditions_vanish(kin.conditions, sub));
+  EXPECT_TRUE(all_conditions_vanish(km.conditions, sub));
+  // The KE matching for all p with the reported J_2.
+  EXPECT_TRUE(kin.verified);
+  ASSERT_TRUE(kin.J_2);
+  EXPECT_TRUE(matching::kinetic_holds(km, sub, *kin.J_2));
+  auto J = matching::solve_J2(km, sub);
+  ASSERT_TRUE(J);
+  EXPECT_TRUE(matching::kinetic_holds(km, sub, *J));
+
+  // M_d positive definite at q = 0, computed here as (M_d M^-1)(f) * M.
+  GiNaC::matrix Md_mine = GiNaC::ex_to<GiNaC::matrix>(GiNaC::ex(m.Md_Minv.mul(m.M)).subs(sub));
+  auto a = numeric_at_equilibrium(Md_mine, m);
+  EXPECT_TRUE(positive_definite(a)) << a[0][0] << " " << a[0][1] << " " << a[1][1];
+  // M_d22 = C m2 L1 lc2 = C * 0.25 with C = f(0) > 0.
+  auto f0 = expr::evaluate(f, {{q2, 0}});
+  ASSERT_TRUE(f0);
+  EXPECT_GT(*f0, 0);
+  EXPECT_NEAR(a[1][1], 0.25 * *f0, 1e-9);
+  // The tool's M_d agrees with ours and it says so too.
+  ASSERT_TRUE(kin.M_d);
+  auto b = numeric_at_equilibrium(*kin.M_d, m);
+  for (unsigned i = 0; i < 2; ++i)
+    for (unsigned j = 0; j < 2; ++j) EXPECT_NEAR(a[i][j], b[i][j], 1e-9);
+  ASSERT_TRUE(kin.M_d_positive);
+  EXPECT_TRUE(*kin.M_d_positive);
+  // Then the PE-PDE: lambda rows with f = C/cos q2, one invariant.
+  EXPECT_EQ(s.status(), "solved");
+  ASSERT_FALSE(s.solutions.empty());
+  EXPECT_EQ(s.solutions.back().invariants.size(), 1u);
+  EXPECT_TRUE(s.solutions.back().verified);
+}
+
+TEST(Kinetic, PendubotLikeArmNoPositiveChoiceInTheList) {
+  // The same arm with kappa = 1. With f = c/cos(q2), at q = 0 (hand/SymPy):
+  // M_d22 = 0.25 c and det M_d = c (0.1232 kappa - 0.5421 c), so M_d > 0 iff
+  // 0 < c < 0.2273 kappa. For kappa = 1 no c in the tool's list {0, +-1, +-2, +-10}
+  // qualifies (c = 0.1 would): the tool must not claim a solution, and must not
+  // report a positive definite M_d.
+  std::string y = kArm;
+  y.replace(y.find("kappa: 10.0"), 11, "kappa: 1.0");
+  auto s = solve(y);
+  ASSERT_TRUE(s.kinetic);
+  EXPECT_EQ(s.kinetic->status, "unsolved");
+  EXPECT_NE(s.kinetic->reason.find("positive definite"), std::string::npos) << s.kinetic->reason;
+  EXPECT_FALSE(s.kinetic->M_d_positive.value_or(false));
+  EXPECT_NE(s.status(), "solved");
+}
+
+TEST(Kinetic, PointMassUnknownMd23) {
+  auto r = run(kPointMass);
+  const auto& m = r.model();
+  const auto& s = r.s;
+  auto km = matching::kinetic_matching(m);
+  // 3 skew entries x 3 momenta; one row of G_perp, 6 monomials, rank A = 5 (SymPy).
+  EXPECT_EQ(km.alpha.size(), 9u);
+  ASSERT_EQ(km.conditions.size(), 1u);
+  GiNaC::ex y = sym_of(m, "y"), z = sym_of(m, "z");
+  GiNaC::ex call = the_call(m.M_d);
+  // Independent: h = y z + c0 for any constant c0; h = y z/2 (the cable robot's) does not.
+  EXPECT_TRUE(all_conditions_vanish(km.conditions, substitution_for(call, y * z)));
+  EXPECT_TRUE(all_conditions_vanish(km.conditions, substitution_for(call, y * z - 3)));
+  EXPECT_FALSE(all_conditions_vanish(km.conditions, substitution_for(call, y * z / 2)));
+
+  ASSERT_TRUE(s.kinetic);
+  const auto& kin = *s.kinetic;
+  EXPECT_EQ(kin.status, "solved") << kin.reason;
+  EXPECT_EQ(kin.function, "h");
+  ASSERT_TRUE(kin.solution);
+  const GiNaC::ex hsol = *kin.solution;
+  // hsol - y z is a constant.
+  EXPECT_TRUE(expr::vanishes((hsol - y * z).diff(GiNaC::ex_to<GiNaC::symbol>(y))));
+  EXPECT_TRUE(expr::vanishes((hsol - y * z).diff(GiNaC::ex_to<GiNaC::symbol>(z))));
+  GiNaC::exmap sub = substitution_for(call, hsol);
+  EXPECT_TRUE(all_conditions_vanish(kin.conditions, sub));
+  EXPECT_TRUE(all_conditions_vanish(km.conditions, sub));
+  EXPECT_TRUE(kin.verified);
+  ASSERT_TRUE(kin.J_2);
+  EXPECT_TRUE(matching::kinetic_holds(km, sub, *kin.J_2));
+  // A nonzero J_2 is needed: J_2 = 0 fails.
+  EXPECT_FALSE(matching::kinetic_holds(km, sub, zero_matrix(3)));
+  // M_d at (0, -1, 0): diag(k0, 1 + k1, k2) plus h(-1, 0) off-diagonal.
+  ASSERT_TRUE(kin.M_d);
+  auto a = numeric_at_equilibrium(*kin.M_d, m);
+  EXPECT_NEAR(a[0][0], 3.0, 1e-12);
+  EXPECT_NEAR(a[1][1], 2.5, 1e-12);
+  EXPECT_NEAR(a[2][2], 0.5, 1e-12);
+  EXPECT_TRUE(positive_definite(a));
+  ASSERT_TRUE(kin.M_d_positive);
+  EXPECT_TRUE(*kin.M_d_positive);
+}
+
+// G_perp ~ [0, -z, 2 y], M_d22 = 2 y^2 + k1, M_d33 = z^2/2 + k2: h = y z + c0 solves the
+// KE condition (SymPy), but no second low-degree polynomial first integral exists. The
+// family from the one invariant y z - h is a valid solution; whatever the tool reports
+// must be right (no verified claim without a solution, no wrong solution).
+TEST(Kinetic, PointMassSecondVariantNoFalseClaim) {
+  std::string yml = kPointMass;
+  yml.replace(yml.find("[0, y], [0, z]]"), 15, "[0, \"2*y\"], [0, z]]");
+  yml.replace(yml.find("\"y^2 + k1\""), 10, "\"2*y^2 + k1\"");
+  yml.replace(yml.find("\"z^2 + k2\""), 10, "\"z^2/2 + k2\"");
+  auto r = run(yml);
+  const auto& m = r.model();
+  const auto& s = r.s;
+  auto km = matching::kinetic_matching(m);
+  ASSERT_EQ(km.conditions.size(), 1u);
+  GiNaC::ex y = sym_of(m, "y"), z = sym_of(m, "z");
+  GiNaC::ex call = the_call(m.M_d);
+  EXPECT_TRUE(all_conditions_vanish(km.conditions, substitution_for(call, y * z + 2)));
+  EXPECT_FALSE(all_conditions_vanish(km.conditions, substitution_for(call, y * z / 2)));
+  ASSERT_TRUE(s.kinetic);
+  const auto& kin = *s.kinetic;
+  // The KE PDE's first integral y z - h (up to sign/scale) is found.
+  ASSERT_TRUE(kin.pde);
+  bool found = false;
+  for (const auto& inv : kin.pde->invariants) {
+    GiNaC::ex v = inv.value;
+    GiNaC::ex hh = kin.pde->unknown;
+    GiNaC::ex A = v.diff(GiNaC::ex_to<GiNaC::symbol>(hh));
+    if (!A.is_zero() && expr::vanishes(v - A * (hh - y * z) - v.subs(hh == y * z))) found = true;
+  }
+  EXPECT_TRUE(found);
+  if (kin.status == "solved") {
+    ASSERT_TRUE(kin.solution);
+    EXPECT_TRUE(expr::vanishes((*kin.solution - y * z).diff(GiNaC::ex_to<GiNaC::symbol>(y))));
+    EXPECT_TRUE(expr::vanishes((*kin.solution - y * z).diff(GiNaC::ex_to<GiNaC::symbol>(z))));
+    EXPECT_TRUE(kin.verified);
+  } else {
+    EXPECT_FALSE(kin.verified);
+    EXPECT_FALSE(kin.solution);
+    EXPECT_NE(s.status(), "solved");
+  }
+}
+
+TEST(Kinetic, TwoUnknownFunctionsAreNotGuessed) {
+  auto s = solve(R"Y(name: t
+unknowns: {f: [q2], h: [q2]}
+mechanical:
+  q: [q1, q2]
+  M: [[1, 0], [0, 1]]
+  V: "cos(q2)"
+  G: [[1], [0]]
+design:
+  M_d: [["f(q2)", 0], [0, "h(q2)"]]
+)Y");
+  ASSERT_TRUE(s.kinetic);
+  EXPECT_EQ(s.kinetic->status, "unsolved");
+  EXPECT_FALSE(s.kinetic->verified);
+  EXPECT_NE(s.status(), "solved");
 }

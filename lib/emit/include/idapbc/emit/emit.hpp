@@ -7,6 +7,7 @@
 #include <string>
 
 #include "idapbc/pfaffian/pfaffian.hpp"
+#include "idapbc/control/control.hpp"
 #include "idapbc/solution/solution.hpp"
 
 namespace idapbc::emit {
@@ -27,8 +28,10 @@ std::string pdes_text(const pfaffian::Pfaffian& p);
 std::string pdes_latex(const pfaffian::Pfaffian& p, bool standalone);
 
 // The solve stage (SPEC.md: solutions, status, obstruction, timing_ms).
-nlohmann::json solution_json(const solution::Solution& s);
-std::string solution_text(const solution::Solution& s);
+nlohmann::json solution_json(const solution::Solution& s,
+                             const std::optional<control::Controller>& c = std::nullopt);
+std::string solution_text(const solution::Solution& s,
+                          const std::optional<control::Controller>& c = std::nullopt);
 std::string solution_latex(const solution::Solution& s, bool standalone);
 
 }  // namespace idapbc::emit

@@ -34,6 +34,13 @@ GiNaC::ex exp_of(const GiNaC::ex& arg);
 // Products and integer powers of exponentials merged: exp(a)*exp(b)^k = exp(a + k b).
 GiNaC::ex merge_exp(const GiNaC::ex& e);
 
+// Zero at 20 random points in 50-digit arithmetic (no symbolic attempt):
+// for expressions too large for a normal form.
+bool numerically_zero(const GiNaC::ex& e);
+
+// Number of nodes of the expression tree, counted up to `cap`.
+std::size_t tree_size(const GiNaC::ex& e, std::size_t cap = 1000000);
+
 // True if `e` contains any of `symbols`.
 bool depends_on(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols);
 

@@ -9,7 +9,12 @@ namespace idapbc::pipeline {
 // spec -> model -> matching PDEs -> Pfaffian systems. Throws UserError.
 pfaffian::Pfaffian run_pdes(const spec::SourceText& source);
 
-// ... -> first integrals -> solution and verification.
-solution::Solution run_solve(const spec::SourceText& source, const Deadline& deadline);
+struct Solved {
+  solution::Solution solution;
+  std::optional<control::Controller> controller;
+};
+
+// ... -> first integrals -> solution and verification -> controller.
+Solved run_solve(const spec::SourceText& source, const Deadline& deadline);
 
 }  // namespace idapbc::pipeline
