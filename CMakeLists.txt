@@ -74,7 +74,8 @@ idapbc_stage(pipeline SOURCES lib/pipeline/src/pipeline.cpp
              DEPS idapbc::emit)
 
 add_executable(idapbc apps/idapbc/main.cpp)
-target_link_libraries(idapbc PRIVATE idapbc::pipeline CLI11::CLI11 idapbc_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(idapbc PRIVATE idapbc::pipeline CLI11::CLI11 Threads::Threads idapbc_warnings)
 target_compile_definitions(idapbc PRIVATE IDAPBC_VERSION="${PROJECT_VERSION}")
 set_target_properties(idapbc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/apps/idapbc)
 

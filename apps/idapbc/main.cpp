@@ -2,7 +2,14 @@
 // mapped here and nowhere else (listed in the README). No mathematics here.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
 #include <fstream>
+#include <mutex>
+#include <thread>
 #include <iostream>
 
 #include "idapbc/pipeline/pipeline.hpp"
@@ -48,7 +55,47 @@ int run_pdes(const Options& o) {
   return write_output(o, text);
 }
 
+// The solver stops cooperatively at its deadline, but one GiNaC call cannot
+// be interrupted; a watchdog ends the process one second after the limit so
+// that no input makes the tool run past it (exit 3, nothing unverified).
+class Watchdog {
+ public:
+  Watchdog(double seconds, const Options& o) {
+    if (seconds <= 0) return;
+    stdout_msg_ = o.format == "json" ? "{\"status\": \"unsolved\", \"reason\": \"time limit reached\", \"timed_out\": true}\n"
+                                     : "status: unsolved (time limit reached)\n";
+    stderr_msg_ = o.spec + ": error[timeout]: the time limit of " + std::to_string(seconds) +
+                  " s was reached; nothing is reported that was not verified\n";
+    thread_ = std::thread([this, seconds] {
+      auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds + 1.0);
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (!cv_.wait_until(lock, end, [this] { return done_; })) {
+        (void)!::write(1, stdout_msg_.data(), stdout_msg_.size());
+        (void)!::write(2, stderr_msg_.data(), stderr_msg_.size());
+        std::_Exit(code(ExitCode::timeout));
+      }
+    });
+  }
+  ~Watchdog() {
+    if (!thread_.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+
+ private:
+  std::string stdout_msg_, stderr_msg_;
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool done_ = false;
+};
+
 int run_solve(const Options& o) {
+  Watchdog watchdog(o.timeout, o);
   const auto source = idapbc::spec::read_source(o.spec);
   const auto result = idapbc::pipeline::run_solve(source, idapbc::Deadline(o.timeout));
   const auto& sol = result.solution;

@@ -308,17 +308,26 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
   s.expected_invariants = x.size() - s.closure_rank;
 
   // Invariants.
-  s.invariants = integrals::first_integrals(chk.ops, x, s.expected_invariants, deadline);
+  // A time limit keeps what was found (verified below) and reports the rest as missing.
+  try {
+    s.invariants = integrals::first_integrals(chk.ops, x, s.expected_invariants, deadline);
+  } catch (const Timeout&) {
+    s.timed_out = true;
+  }
   for (auto& inv : s.invariants) inv.value = tidy(inv.value, x);
 
   // Particular solution.
   bool homogeneous = true;
   for (const auto& r : chk.rhs)
     if (!expr::vanishes(r)) homogeneous = false;
-  if (!s.implicit && !s.multiplier) {
-    if (auto pp = particular_of(chk, deadline)) {
-      s.particular = pp->first;
-      s.particular_method = pp->second;
+  if (!s.implicit && !s.multiplier && !s.timed_out) {
+    try {
+      if (auto pp = particular_of(chk, deadline)) {
+        s.particular = pp->first;
+        s.particular_method = pp->second;
+      }
+    } catch (const Timeout&) {
+      s.timed_out = true;
     }
   }
 
@@ -362,7 +371,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
     s.reason = "verification failed";
     s.invariants.clear();
     s.particular.reset();
-  } else if (complete) {
+  } else if (complete && !s.timed_out) {
     s.status = "solved";
   } else if (!s.invariants.empty() || (s.particular && !homogeneous)) {
     s.status = "partial";
@@ -373,6 +382,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
     s.status = "unsolved";
     s.reason = "no first integral or particular solution was found";
   }
+  if (s.timed_out) s.reason = "time limit reached; " + s.reason;
 
   // The Pfaffian combinations used.
   if (!systems.empty()) {
