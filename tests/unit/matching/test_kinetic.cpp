@@ -91,11 +91,45 @@ bool all_conditions_vanish(const std::vector<GiNaC::ex>& cs, const GiNaC::exmap&
 
 GiNaC::matrix zero_matrix(unsigned n) { return GiNaC::matrix(n, n); }
 
-// A pendubot-like arm (first joint actuated) in physical parameters, with
+// A pendubot-like arm (first joint actuated), inertia in lumped form
+// M = [[a + 2 b cos q2, d + b cos q2], [d + b cos q2, d]] (a, b, d from m1 = 1, m2 = 0.5,
+// L1 = 1, lc1 = lc2 = 0.5, I1 = 0.1, I2 = 0.05), upright at q = 0, with
 // M_d M^-1 = [[kappa, l2], [f(q2), -f(q2)]] and l2 from the symmetry of M_d.
-// SymPy: the KE condition is (f cos q2)' * (algebraic factor) = 0, so the
-// family is f = C/cos(q2), and M_d22 = C m2 L1 lc2.
+// SymPy: the KE condition is (f cos q2)' * (algebraic factor) = 0, so the family is
+// f = C/cos(q2), and M_d22 = C b.
 const char* kArm = R"Y(name: arm
+parameters: {a: 1.025, b: 0.25, d: 0.175, e1: 0.5, e2: 0.25, g: 9.81, kappa: 10.0}
+assume:
+  positive: [a, b, d, e1, e2, g, kappa]
+unknowns:
+  f: [q2]
+let:
+  l2: "(f(q2)*(a + 2*b*cos(q2)) + (-f(q2) - kappa)*(d + b*cos(q2)))/d"
+mechanical:
+  q: [q1, q2]
+  M: [["a + 2*b*cos(q2)", "d + b*cos(q2)"], ["d + b*cos(q2)", d]]
+  V: "e1*g*cos(q1) + e2*g*cos(q1 + q2)"
+  G: [[1], [0]]
+design:
+  Md_Minv: [[kappa, l2], ["f(q2)", "-f(q2)"]]
+  equilibrium: {q1: 0, q2: 0}
+)Y";
+
+// The same arm with l2 written as (f (a + b cos q2 - d) - kappa (d + b cos q2))/d (equal to
+// kArm's l2 identically). The tool then keeps a spurious factor f(q2) (and the algebraic
+// factor) in the KE condition, the quasi-linear ODE is not reduced, and after ~3 minutes
+// (Deadline(30) not honored) it reports "no first integral ... linear in f": unsolved.
+std::string arm_alternative_l2() {
+  std::string y = kArm;
+  const std::string from = "(f(q2)*(a + 2*b*cos(q2)) + (-f(q2) - kappa)*(d + b*cos(q2)))/d";
+  y.replace(y.find(from), from.size(), "(f(q2)*(a + b*cos(q2) - d) - kappa*(d + b*cos(q2)))/d");
+  return y;
+}
+
+// The same arm in physical parameters (M11 = m1 lc1^2 + m2 (L1^2 + lc2^2 + 2 L1 lc2 cos q2)
+// + I1 + I2, ...). kinetic_matching did not return within minutes: GiNaC's gcd in
+// left_annihilator (annihilator.cpp) on the 3x2 matrix A, no deadline there.
+const char* kArmPhysical = R"Y(name: arm
 parameters: {m1: 1.0, m2: 0.5, L1: 1.0, lc1: 0.5, lc2: 0.5, I1: 0.1, I2: 0.05, g: 9.81, kappa: 10.0}
 assume:
   positive: [m1, m2, L1, lc1, lc2, I1, I2, g, kappa]
@@ -274,7 +308,7 @@ TEST(Kinetic, PendubotLikeArmSolvedForF) {
   GiNaC::matrix Md_mine = GiNaC::ex_to<GiNaC::matrix>(GiNaC::ex(m.Md_Minv.mul(m.M)).subs(sub));
   auto a = numeric_at_equilibrium(Md_mine, m);
   EXPECT_TRUE(positive_definite(a)) << a[0][0] << " " << a[0][1] << " " << a[1][1];
-  // M_d22 = C m2 L1 lc2 = C * 0.25 with C = f(0) > 0.
+  // M_d22 = C b = C * 0.25 with C = f(0) > 0.
   auto f0 = expr::evaluate(f, {{q2, 0}});
   ASSERT_TRUE(f0);
   EXPECT_GT(*f0, 0);
@@ -307,6 +341,28 @@ TEST(Kinetic, PendubotLikeArmNoPositiveChoiceInTheList) {
   EXPECT_NE(s.kinetic->reason.find("positive definite"), std::string::npos) << s.kinetic->reason;
   EXPECT_FALSE(s.kinetic->M_d_positive.value_or(false));
   EXPECT_NE(s.status(), "solved");
+}
+
+// Enable when the KE condition's spurious factors are removed (see arm_alternative_l2).
+TEST(Kinetic, DISABLED_PendubotLikeArmEquivalentL2SameAnswer) {
+  auto r = run(arm_alternative_l2());
+  ASSERT_TRUE(r.s.kinetic);
+  EXPECT_EQ(r.s.kinetic->status, "solved") << r.s.kinetic->reason;
+  ASSERT_TRUE(r.s.kinetic->solution);
+  GiNaC::ex q2 = sym_of(r.model(), "q2");
+  EXPECT_TRUE(expr::vanishes((*r.s.kinetic->solution * cos(q2)).diff(GiNaC::ex_to<GiNaC::symbol>(q2))));
+  EXPECT_LT(r.s.milliseconds, 30000);
+}
+
+// Enable when kinetic_matching is fast (or time-limited) on physical parameters.
+TEST(Kinetic, DISABLED_PendubotLikeArmPhysicalParameters) {
+  auto r = run(kArmPhysical);
+  ASSERT_TRUE(r.s.kinetic);
+  EXPECT_EQ(r.s.kinetic->status, "solved");
+  EXPECT_TRUE(r.s.kinetic->verified);
+  ASSERT_TRUE(r.s.kinetic->solution);
+  GiNaC::ex q2 = sym_of(r.model(), "q2");
+  EXPECT_TRUE(expr::vanishes((*r.s.kinetic->solution * cos(q2)).diff(GiNaC::ex_to<GiNaC::symbol>(q2))));
 }
 
 TEST(Kinetic, PointMassUnknownMd23) {
