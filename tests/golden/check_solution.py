@@ -533,9 +533,12 @@ def check_obstruction(rep, result, pdes, parser, all_params, pts, npoints, infos
     bad = [s for s in sols if s.get("status") == "incompatible"]
     if not bad:
         return
+    # A kinetic-energy incompatibility (mechanical specs) is not a property of the
+    # potential-energy PDE checked here; its obstruction must still be nonzero (below).
+    kinetic_incompatible = (result.get("kinetic") or {}).get("status") == "incompatible"
     for s in bad:
         info = infos.get(s.get("unknown"), {})
-        if info.get("compatible") is True and info.get("closed"):
+        if info.get("compatible") is True and info.get("closed") and not kinetic_incompatible:
             rep.fail(f"{s.get('unknown')}: claimed incompatible, but the independent closure "
                      f"test finds the system compatible (no vertical direction generated)",
                      claim=True)

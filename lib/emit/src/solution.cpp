@@ -64,6 +64,24 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     j["solutions"].push_back(e);
     if (s.obstruction) j["obstruction"] = to_string(*s.obstruction);
   }
+  const auto& model = sol.pfaffian.matching.model;
+  if (model.spec.kind == spec::Kind::mechanical && !sol.kinetic) {
+    // Potential shaping only: M_d = M, J_2 = 0.
+    auto mat = [](const GiNaC::matrix& m) {
+      nlohmann::json a = nlohmann::json::array();
+      for (unsigned i = 0; i < m.rows(); ++i) {
+        nlohmann::json r = nlohmann::json::array();
+        for (unsigned c = 0; c < m.cols(); ++c) r.push_back(to_string(m(i, c)));
+        a.push_back(r);
+      }
+      return a;
+    };
+    j["M_d"] = mat(model.M_d);
+    j["J_2"] = mat(GiNaC::matrix(model.M_d.rows(), model.M_d.cols()));
+    if (!sol.solutions.empty() && sol.solutions.back().particular &&
+        (sol.solutions.back().status == "solved" || sol.solutions.back().status == "partial"))
+      j["V_d"] = solution::general_solution(sol.solutions.back());
+  }
   if (sol.kinetic) {
     const auto& k = *sol.kinetic;
     nlohmann::json kj;

@@ -116,6 +116,8 @@ void solve_mechanical(Solution& out, const Deadline& deadline) {
       s.status = "incompatible";
       s.reason = kin.reason;
       s.obstruction = kin.conditions[0];
+      s.unknown = out.pfaffian.matching.unknown;
+      s.variables = m0.coordinates;
       out.solutions.push_back(s);
       return;
     }
@@ -197,7 +199,9 @@ void solve_mechanical(Solution& out, const Deadline& deadline) {
         family = std::make_pair(A, B);
         break;
       }
-      if (ks.status != "solved" || !family) {
+      // Any invariant linear in f gives a family of solutions (checked below by substitution),
+      // whether or not all invariants were found.
+      if (!family) {
         kin.status = "unsolved";
         kin.reason = "no first integral of the kinetic-energy PDE is linear in " + fname;
       } else {

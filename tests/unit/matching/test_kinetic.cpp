@@ -116,9 +116,9 @@ design:
 )Y";
 
 // The same arm with l2 written as (f (a + b cos q2 - d) - kappa (d + b cos q2))/d (equal to
-// kArm's l2 identically). The tool then keeps a spurious factor f(q2) (and the algebraic
-// factor) in the KE condition, the quasi-linear ODE is not reduced, and after ~3 minutes
-// (Deadline(30) not honored) it reports "no first integral ... linear in f": unsolved.
+// kArm's l2 identically). Regression: at b8ca5ac the tool kept a spurious factor f(q2) in the
+// KE condition, and after ~3 minutes (Deadline(30) not honored) reported "no first integral
+// ... linear in f" (unsolved); the answer must not depend on how l2 is written.
 std::string arm_alternative_l2() {
   std::string y = kArm;
   const std::string from = "(f(q2)*(a + 2*b*cos(q2)) + (-f(q2) - kappa)*(d + b*cos(q2)))/d";
@@ -127,8 +127,9 @@ std::string arm_alternative_l2() {
 }
 
 // The same arm in physical parameters (M11 = m1 lc1^2 + m2 (L1^2 + lc2^2 + 2 L1 lc2 cos q2)
-// + I1 + I2, ...). kinetic_matching did not return within minutes: GiNaC's gcd in
-// left_annihilator (annihilator.cpp) on the 3x2 matrix A, no deadline there.
+// + I1 + I2, ...). kinetic_matching does not return within minutes: GiNaC's gcd in
+// left_annihilator (annihilator.cpp) on the 3x2 matrix A, where no deadline is checked
+// (the CLI's watchdog now ends it with exit 3).
 const char* kArmPhysical = R"Y(name: arm
 parameters: {m1: 1.0, m2: 0.5, L1: 1.0, lc1: 0.5, lc2: 0.5, I1: 0.1, I2: 0.05, g: 9.81, kappa: 10.0}
 assume:
@@ -343,8 +344,7 @@ TEST(Kinetic, PendubotLikeArmNoPositiveChoiceInTheList) {
   EXPECT_NE(s.status(), "solved");
 }
 
-// Enable when the KE condition's spurious factors are removed (see arm_alternative_l2).
-TEST(Kinetic, DISABLED_PendubotLikeArmEquivalentL2SameAnswer) {
+TEST(Kinetic, PendubotLikeArmEquivalentL2SameAnswer) {
   auto r = run(arm_alternative_l2());
   ASSERT_TRUE(r.s.kinetic);
   EXPECT_EQ(r.s.kinetic->status, "solved") << r.s.kinetic->reason;
