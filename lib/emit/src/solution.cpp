@@ -17,6 +17,16 @@ std::string vars_of(const solution::Solved& s) {
   return v;
 }
 
+nlohmann::json matrix_json(const GiNaC::matrix& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (unsigned i = 0; i < m.rows(); ++i) {
+    nlohmann::json r = nlohmann::json::array();
+    for (unsigned c = 0; c < m.cols(); ++c) r.push_back(to_string(m(i, c)));
+    a.push_back(r);
+  }
+  return a;
+}
+
 }  // namespace
 
 nlohmann::json solution_json(const solution::Solution& sol, const std::optional<control::Controller>& c) {
@@ -67,17 +77,8 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
   const auto& model = sol.pfaffian.matching.model;
   if (model.spec.kind == spec::Kind::mechanical && !sol.kinetic) {
     // Potential shaping only: M_d = M, J_2 = 0.
-    auto mat = [](const GiNaC::matrix& m) {
-      nlohmann::json a = nlohmann::json::array();
-      for (unsigned i = 0; i < m.rows(); ++i) {
-        nlohmann::json r = nlohmann::json::array();
-        for (unsigned c = 0; c < m.cols(); ++c) r.push_back(to_string(m(i, c)));
-        a.push_back(r);
-      }
-      return a;
-    };
-    j["M_d"] = mat(model.M_d);
-    j["J_2"] = mat(GiNaC::matrix(model.M_d.rows(), model.M_d.cols()));
+    j["M_d"] = matrix_json(model.M_d);
+    j["J_2"] = matrix_json(GiNaC::matrix(model.M_d.rows(), model.M_d.cols()));
     if (!sol.solutions.empty() && sol.solutions.back().particular &&
         (sol.solutions.back().status == "solved" || sol.solutions.back().status == "partial"))
       j["V_d"] = solution::general_solution(sol.solutions.back());
@@ -98,17 +99,8 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     if (!k.family.empty()) kj["family"] = k.family;
     if (k.solution) kj["solution"] = to_string(*k.solution);
     if (!k.choice.empty()) kj["choice"] = k.choice;
-    auto mat = [](const GiNaC::matrix& m) {
-      nlohmann::json a = nlohmann::json::array();
-      for (unsigned i = 0; i < m.rows(); ++i) {
-        nlohmann::json r = nlohmann::json::array();
-        for (unsigned c = 0; c < m.cols(); ++c) r.push_back(to_string(m(i, c)));
-        a.push_back(r);
-      }
-      return a;
-    };
-    if (k.M_d) j["M_d"] = mat(*k.M_d);
-    if (k.J_2) j["J_2"] = mat(*k.J_2);
+    if (k.M_d) j["M_d"] = matrix_json(*k.M_d);
+    if (k.J_2) j["J_2"] = matrix_json(*k.J_2);
     if (k.M_d_positive) kj["M_d_positive_at_equilibrium"] = *k.M_d_positive;
     kj["verified"] = k.verified;
     j["kinetic"] = kj;
@@ -133,8 +125,8 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
   std::ostringstream os;
   os << pdes_text(sol.pfaffian);
   for (const auto& s : sol.solutions) {
-    os << fmt::format("status: {}{}\n", s.status, s.reason.empty() ? "" : " (" + s.reason + ")");
-    os << fmt::format("  closure rank {}, {} invariant{} expected in ({})\n", s.closure_rank,
+    os << fmt::formatrix_json("status: {}{}\n", s.status, s.reason.empty() ? "" : " (" + s.reason + ")");
+    os << fmt::formatrix_json("  closure rank {}, {} invariant{} expected in ({})\n", s.closure_rank,
                       s.expected_invariants, s.expected_invariants == 1 ? "" : "s", vars_of(s));
     for (const auto& inv : s.invariants)
       os << "  invariant: " << to_string(inv.value) << "    [" << inv.method << "]\n";
@@ -161,7 +153,7 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
     for (std::size_t i = 0; i < c->u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(c->u[i]) << "\n";
     os << "closed loop = target: " << (c->closed_loop_verified ? "yes (" + c->verified_by + ")" : "no") << "\n";
   }
-  os << fmt::format("time: {:.1f} ms\n", sol.milliseconds);
+  os << fmt::formatrix_json("time: {:.1f} ms\n", sol.milliseconds);
   return os.str();
 }
 
@@ -175,12 +167,12 @@ std::string solution_latex(const solution::Solution& sol, bool standalone) {
     os << "\\begin{align}\n";
     std::vector<std::string> lines;
     for (std::size_t k = 0; k < s.invariants.size(); ++k)
-      lines.push_back(fmt::format("  \\xi_{{{}}} &= {}", k + 1, to_latex(s.invariants[k].value)));
+      lines.push_back(fmt::formatrix_json("  \\xi_{{{}}} &= {}", k + 1, to_latex(s.invariants[k].value)));
     const std::string u = expr::tex_name(s.unknown.get_name());
-    if (s.particular) lines.push_back(fmt::format("  {}^{{p}} &= {}", u, to_latex(*s.particular)));
-    if (s.obstruction) lines.push_back(fmt::format("  \\text{{obstruction}} &= {}", to_latex(*s.obstruction)));
+    if (s.particular) lines.push_back(fmt::formatrix_json("  {}^{{p}} &= {}", u, to_latex(*s.particular)));
+    if (s.obstruction) lines.push_back(fmt::formatrix_json("  \\text{{obstruction}} &= {}", to_latex(*s.obstruction)));
     if (s.status == "solved" || s.status == "partial")
-      lines.push_back(fmt::format("  {} &= {}", s.implicit ? "0" : u,
+      lines.push_back(fmt::formatrix_json("  {} &= {}", s.implicit ? "0" : u,
                                   s.implicit ? solution::general_solution(s, expr::Style::latex).substr(0, solution::general_solution(s, expr::Style::latex).size() - 4)
                                              : solution::general_solution(s, expr::Style::latex)));
     for (std::size_t k = 0; k < lines.size(); ++k) os << lines[k] << (k + 1 < lines.size() ? " \\\\\n" : "\n");
