@@ -125,8 +125,8 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
   std::ostringstream os;
   os << pdes_text(sol.pfaffian);
   for (const auto& s : sol.solutions) {
-    os << fmt::formatrix_json("status: {}{}\n", s.status, s.reason.empty() ? "" : " (" + s.reason + ")");
-    os << fmt::formatrix_json("  closure rank {}, {} invariant{} expected in ({})\n", s.closure_rank,
+    os << fmt::format("status: {}{}\n", s.status, s.reason.empty() ? "" : " (" + s.reason + ")");
+    os << fmt::format("  closure rank {}, {} invariant{} expected in ({})\n", s.closure_rank,
                       s.expected_invariants, s.expected_invariants == 1 ? "" : "s", vars_of(s));
     for (const auto& inv : s.invariants)
       os << "  invariant: " << to_string(inv.value) << "    [" << inv.method << "]\n";
@@ -153,7 +153,7 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
     for (std::size_t i = 0; i < c->u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(c->u[i]) << "\n";
     os << "closed loop = target: " << (c->closed_loop_verified ? "yes (" + c->verified_by + ")" : "no") << "\n";
   }
-  os << fmt::formatrix_json("time: {:.1f} ms\n", sol.milliseconds);
+  os << fmt::format("time: {:.1f} ms\n", sol.milliseconds);
   return os.str();
 }
 
@@ -167,12 +167,12 @@ std::string solution_latex(const solution::Solution& sol, bool standalone) {
     os << "\\begin{align}\n";
     std::vector<std::string> lines;
     for (std::size_t k = 0; k < s.invariants.size(); ++k)
-      lines.push_back(fmt::formatrix_json("  \\xi_{{{}}} &= {}", k + 1, to_latex(s.invariants[k].value)));
+      lines.push_back(fmt::format("  \\xi_{{{}}} &= {}", k + 1, to_latex(s.invariants[k].value)));
     const std::string u = expr::tex_name(s.unknown.get_name());
-    if (s.particular) lines.push_back(fmt::formatrix_json("  {}^{{p}} &= {}", u, to_latex(*s.particular)));
-    if (s.obstruction) lines.push_back(fmt::formatrix_json("  \\text{{obstruction}} &= {}", to_latex(*s.obstruction)));
+    if (s.particular) lines.push_back(fmt::format("  {}^{{p}} &= {}", u, to_latex(*s.particular)));
+    if (s.obstruction) lines.push_back(fmt::format("  \\text{{obstruction}} &= {}", to_latex(*s.obstruction)));
     if (s.status == "solved" || s.status == "partial")
-      lines.push_back(fmt::formatrix_json("  {} &= {}", s.implicit ? "0" : u,
+      lines.push_back(fmt::format("  {} &= {}", s.implicit ? "0" : u,
                                   s.implicit ? solution::general_solution(s, expr::Style::latex).substr(0, solution::general_solution(s, expr::Style::latex).size() - 4)
                                              : solution::general_solution(s, expr::Style::latex)));
     for (std::size_t k = 0; k < lines.size(); ++k) os << lines[k] << (k + 1 < lines.size() ? " \\\\\n" : "\n");
