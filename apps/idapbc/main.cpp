@@ -26,6 +26,7 @@ struct Options {
   std::string output;
   bool standalone = false;
   double timeout = 60;
+  std::string emit = "controller";  // solve: the last stage to run
 };
 
 int write_output(const Options& o, const std::string& text) {
@@ -95,9 +96,11 @@ class Watchdog {
 };
 
 int run_solve(const Options& o) {
+  if (o.emit == "pdes" || o.emit == "pfaffian") return run_pdes(o);
   Watchdog watchdog(o.timeout, o);
   const auto source = idapbc::spec::read_source(o.spec);
-  const auto result = idapbc::pipeline::run_solve(source, idapbc::Deadline(o.timeout));
+  const auto result =
+      idapbc::pipeline::run_solve(source, idapbc::Deadline(o.timeout), o.emit == "controller");
   const auto& sol = result.solution;
   for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
   std::string text;
@@ -133,6 +136,8 @@ int main(int argc, char** argv) {
   common_options(solve, o);
   solve->add_option("--timeout", o.timeout, "Stop after SECONDS and report what was found (exit 3)")
       ->check(CLI::NonNegativeNumber);
+  solve->add_option("--emit", o.emit, "Stop after this stage: pdes, pfaffian, solution, controller")
+      ->check(CLI::IsMember({"pdes", "pfaffian", "solution", "controller"}));
 
   try {
     app.parse(argc, argv);

@@ -15,12 +15,13 @@ pfaffian::Pfaffian run_pdes(const spec::SourceText& source) {
   return pfaffian::derive_pfaffian(pdes);
 }
 
-Solved run_solve(const spec::SourceText& source, const Deadline& deadline) {
+Solved run_solve(const spec::SourceText& source, const Deadline& deadline, bool controller) {
   // 1-4. as above.
   pfaffian::Pfaffian p = run_pdes(source);
   // 5. First integrals, particular solution, verification by substitution.
   solution::Solution s = solution::solve(p, deadline);
   // 6. H_d and the feedback law with Phi symbolic; the closed loop checked.
+  if (!controller) return {std::move(s), std::nullopt};
   auto c = control::build_controller(s, deadline);
   return {std::move(s), std::move(c)};
 }

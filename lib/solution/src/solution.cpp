@@ -163,13 +163,62 @@ ex tidy(const ex& phi, const std::vector<symbol>& x) {
   return p;
 }
 
+// u_p = int R/P_i dx_i along the characteristics, the other variables
+// eliminated on the level sets of invariants linear in them (Sneddon's
+// reduction): x_k = (c - B)/A from psi = A x_k + B = c, then c = psi.
+std::optional<std::pair<ex, std::string>> reduced_particular(Checker& chk,
+                                                             const std::vector<integrals::Invariant>& inv) {
+  if (chk.ops.size() != 1 || inv.empty()) return std::nullopt;
+  const auto& P = chk.ops[0].coefficients;
+  const auto& x = chk.x;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (P[i].is_zero()) continue;
+    ex q = GiNaC::normal(chk.rhs[0] / P[i]);
+    GiNaC::exmap back;
+    std::vector<symbol> levels;
+    bool ok = true;
+    for (std::size_t k = 0; k < x.size() && ok; ++k) {
+      if (k == i || P[k].is_zero() || !q.has(x[k])) continue;
+      bool done = false;
+      for (const auto& iv : inv) {
+        const ex& psi = iv.value;
+        if (!psi.has(x[k])) continue;
+        ex A = GiNaC::normal(psi.diff(x[k]));
+        if (A.has(x[k]) || A.is_zero()) continue;
+        ex B = GiNaC::normal(psi - A * x[k]);
+        if (B.has(x[k])) continue;
+        levels.emplace_back("c_" + x[k].get_name());
+        q = GiNaC::normal(q.subs(x[k] == (levels.back() - B) / A));
+        back[levels.back()] = psi;
+        done = true;
+        break;
+      }
+      ok = done;
+    }
+    if (!ok || levels.empty()) continue;
+    bool closed = true;
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (k != i && !P[k].is_zero() && q.has(x[k])) closed = false;
+    if (!closed) continue;
+    auto u = integrals::integrate(expr::expand_trig(q), x[i]);
+    if (!u) continue;
+    ex up = GiNaC::normal(u->subs(back, GiNaC::subs_options::no_pattern));
+    if (chk.holds(up, false))
+      return std::make_pair(up, "integration along the characteristics in " + x[i].get_name() +
+                                    ", with the other variables on invariants' level sets");
+  }
+  return std::nullopt;
+}
+
 // A particular solution: direct integration, then undetermined coefficients.
-std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Deadline& deadline) {
+std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Deadline& deadline,
+                                                        const std::vector<integrals::Invariant>& inv = {}) {
   bool homogeneous = true;
   for (const auto& r : chk.rhs)
     if (!expr::vanishes(r)) homogeneous = false;
   if (homogeneous) return std::make_pair(ex(0), std::string("homogeneous equations"));
   if (auto d = direct_particular(chk)) return d;
+  if (auto d = reduced_particular(chk, inv)) return d;
   // Angles through sin/cos only first (a smaller basis), then with polynomial terms too.
   for (bool angles_polynomial : {false, true})
     for (int deg = 1; deg <= 4; ++deg) {
@@ -322,7 +371,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
     if (!expr::vanishes(r)) homogeneous = false;
   if (!s.implicit && !s.multiplier && !s.timed_out) {
     try {
-      if (auto pp = particular_of(chk, deadline)) {
+      if (auto pp = particular_of(chk, deadline, s.invariants)) {
         s.particular = pp->first;
         s.particular_method = pp->second;
       }

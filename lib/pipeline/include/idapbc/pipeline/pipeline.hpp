@@ -15,6 +15,7 @@ struct Solved {
 };
 
 // ... -> first integrals -> solution and verification -> controller.
-Solved run_solve(const spec::SourceText& source, const Deadline& deadline);
+// With `controller` false, stops after the solution stage.
+Solved run_solve(const spec::SourceText& source, const Deadline& deadline, bool controller = true);
 
 }  // namespace idapbc::pipeline
