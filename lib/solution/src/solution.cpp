@@ -202,7 +202,7 @@ std::optional<std::pair<ex, std::string>> reduced_particular(Checker& chk,
     if (!closed) continue;
     auto u = integrals::integrate(expr::expand_trig(q), x[i]);
     if (!u) continue;
-    ex up = GiNaC::normal(u->subs(back, GiNaC::subs_options::no_pattern));
+    ex up = GiNaC::normal(expr::expand_trig(u->subs(back, GiNaC::subs_options::no_pattern)));
     if (chk.holds(up, false))
       return std::make_pair(up, "integration along the characteristics in " + x[i].get_name() +
                                     ", with the other variables on invariants' level sets");
@@ -218,7 +218,6 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
     if (!expr::vanishes(r)) homogeneous = false;
   if (homogeneous) return std::make_pair(ex(0), std::string("homogeneous equations"));
   if (auto d = direct_particular(chk)) return d;
-  if (auto d = reduced_particular(chk, inv)) return d;
   // Angles through sin/cos only first (a smaller basis), then with polynomial terms too.
   for (bool angles_polynomial : {false, true})
     for (int deg = 1; deg <= 4; ++deg) {
@@ -227,6 +226,7 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
       if (u && chk.holds(*u, false))
         return std::make_pair(*u, "undetermined coefficients, degree " + std::to_string(deg));
     }
+  if (auto d = reduced_particular(chk, inv)) return d;
   return std::nullopt;
 }
 
