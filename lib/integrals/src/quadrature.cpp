@@ -118,12 +118,10 @@ std::optional<ex> rational(const ex& f, const symbol& x, int depth) {
       ansatz += term / GiNaC::pow(p, j);
     }
   }
-  ex eq = GiNaC::normal(ansatz * lead - r / 1).numer_denom().op(0);
-  // Multiply out: ansatz*lead*den - r must vanish identically in x.
+  // ansatz*den - r must vanish identically in x.
   ex poly = GiNaC::normal(ansatz * den - r).expand();
   GiNaC::lst eqs;
   for (int i = poly.ldegree(x); i <= poly.degree(x); ++i) eqs.append(poly.coeff(x, i) == 0);
-  (void)eq;
   ex sol;
   try {
     sol = GiNaC::lsolve(eqs, unknowns);

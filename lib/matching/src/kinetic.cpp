@@ -126,15 +126,7 @@ std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& subs
 }
 
 bool kinetic_holds(const Kinetic& k, const GiNaC::exmap& substitution, const GiNaC::matrix& J) {
-  // E is linear in alpha through J2: replace J2's entries by J's.
-  GiNaC::lst eqs, vars;
-  for (const auto& a : k.alpha) vars.append(a);
-  for (unsigned i = 0; i < J.rows(); ++i)
-    for (unsigned j = i + 1; j < J.cols(); ++j) {
-      ex d = (k.J2(i, j) - J(i, j)).expand();
-      // coefficients of p in J2(i,j) - J(i,j) = 0 determine the alphas
-      eqs.append(d == 0);
-    }
+  // E is linear in alpha through J2: read the alphas off J's coefficients of p.
   GiNaC::exmap alpha;
   try {
     // J2(i,j) = sum_l alpha p_l: match coefficients of each p_l.
