@@ -65,10 +65,10 @@ idapbc_stage(integrals SOURCES lib/integrals/src/quadrature.cpp lib/integrals/sr
              DEPS idapbc::pfaffian)
 idapbc_stage(solution SOURCES lib/solution/src/solution.cpp lib/solution/src/mechanical.cpp
              DEPS idapbc::integrals)
-idapbc_stage(control SOURCES lib/control/src/control.cpp
+idapbc_stage(control SOURCES lib/control/src/control.cpp lib/control/src/equilibrium.cpp
              DEPS idapbc::solution)
 idapbc_stage(emit SOURCES lib/emit/src/json.cpp lib/emit/src/latex.cpp lib/emit/src/text.cpp
-             lib/emit/src/solution.cpp
+             lib/emit/src/solution.cpp lib/emit/src/code.cpp
              DEPS idapbc::control nlohmann_json::nlohmann_json)
 idapbc_stage(pipeline SOURCES lib/pipeline/src/pipeline.cpp
              DEPS idapbc::emit)

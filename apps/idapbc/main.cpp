@@ -12,6 +12,7 @@
 #include <thread>
 #include <iostream>
 
+#include "idapbc/emit/code.hpp"
 #include "idapbc/pipeline/pipeline.hpp"
 
 namespace {
@@ -104,6 +105,19 @@ int run_solve(const Options& o) {
   const auto& sol = result.solution;
   for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
   std::string text;
+  if (o.format == "c" || o.format == "python" || o.format == "matlab") {
+    const auto& c = result.controller;
+    if (!c || !c->chosen) {
+      std::string why = !c ? "the matching PDEs have no complete solution (status " + sol.status() + ")"
+                           : c->equilibrium.reason.empty() ? c->reason : c->equilibrium.reason;
+      std::cerr << o.spec << ": error[no_controller]: no controller to emit: " << why << "\n";
+      return code(ExitCode::not_solved);
+    }
+    auto lang = o.format == "c" ? idapbc::emit::Language::c
+                : o.format == "python" ? idapbc::emit::Language::python
+                                       : idapbc::emit::Language::matlab;
+    return write_output(o, idapbc::emit::controller_code(sol, *c, lang));
+  }
   if (o.format == "json") text = idapbc::emit::solution_json(sol, result.controller).dump(2);
   else if (o.format == "latex") text = idapbc::emit::solution_latex(sol, o.standalone);
   else text = idapbc::emit::solution_text(sol, result.controller);
@@ -113,10 +127,10 @@ int run_solve(const Options& o) {
   return sol.status() == "solved" ? code(ExitCode::ok) : code(ExitCode::not_solved);
 }
 
-void common_options(CLI::App* cmd, Options& o) {
+void common_options(CLI::App* cmd, Options& o, const std::vector<std::string>& formats) {
   cmd->add_option("spec", o.spec, "Spec file (YAML or JSON); '-' reads standard input")->required();
   cmd->add_option("--format", o.format, "Output format")
-      ->check(CLI::IsMember({"text", "json", "latex"}));
+      ->check(CLI::IsMember(formats));
   cmd->add_option("-o,--output", o.output, "Write the output to FILE instead of standard output");
   cmd->add_flag("--standalone", o.standalone, "LaTeX: a complete document for pdflatex");
 }
@@ -130,10 +144,10 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App* pdes = app.add_subcommand(
       "pdes", "Derive the matching PDEs and their Pfaffian (characteristic) systems");
-  common_options(pdes, o);
+  common_options(pdes, o, {"text", "json", "latex"});
   CLI::App* solve = app.add_subcommand(
       "solve", "Solve the matching PDEs: invariants, particular solution, verified");
-  common_options(solve, o);
+  common_options(solve, o, {"text", "json", "latex", "c", "python", "matlab"});
   solve->add_option("--timeout", o.timeout, "Stop after SECONDS and report what was found (exit 3)")
       ->check(CLI::NonNegativeNumber);
   solve->add_option("--emit", o.emit, "Stop after this stage: pdes, pfaffian, solution, controller")

@@ -8,8 +8,10 @@ add_executable(unit_tests
   pfaffian/test_pfaffian.cpp
   integrals/test_quadrature.cpp integrals/test_ode.cpp integrals/test_ansatz.cpp
   solution/test_solution.cpp
-  emit/test_emit.cpp)
+  control/test_equilibrium.cpp
+  emit/test_emit.cpp emit/test_code.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(unit_tests PRIVATE IDAPBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(unit_tests PRIVATE idapbc::pipeline GTest::gtest_main idapbc_warnings)
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,8 @@
 // H_d and the feedback law (see control.hpp).
 #include "idapbc/control/control.hpp"
 
+#include "equilibrium.hpp"
+
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/matching/matching.hpp"
 
@@ -59,23 +61,28 @@ matrix left_solve(const matrix& g, const matrix& w) {
   return gs.inverse().mul(ws);
 }
 
-// Phi(xi) + particular, or nullopt.
-std::optional<ex> shaped(const solution::Solved& s) {
-  if (s.status != "solved" || !s.verified || s.implicit || !s.particular) return std::nullopt;
-  ex phi = 0;
-  if (!s.invariants.empty()) {
-    GiNaC::exvector args;
-    for (const auto& inv : s.invariants) args.push_back(inv.value);
-    phi = GiNaC::function(phi_function(static_cast<unsigned>(args.size())), args);
-    if (s.multiplier) phi = *s.multiplier * phi;
-  }
-  return phi + *s.particular;
+bool complete(const solution::Solved& s) {
+  return s.status == "solved" && s.verified && !s.implicit && s.particular && !s.multiplier;
+}
+
+// Phi(xi) with Phi an undetermined function.
+ex symbolic_phi(const solution::Solved& s) {
+  if (s.invariants.empty()) return 0;
+  GiNaC::exvector args;
+  for (const auto& inv : s.invariants) args.push_back(inv.value);
+  return GiNaC::function(phi_function(static_cast<unsigned>(args.size())), args);
+}
+
+std::vector<ex> invariants_of(const solution::Solved& s) {
+  std::vector<ex> v;
+  for (const auto& inv : s.invariants) v.push_back(inv.value);
+  return v;
 }
 
 // Small expressions are simplified; large ones are left as derived.
 ex tidy(const ex& e) { return expr::tree_size(e, 400) < 400 ? GiNaC::normal(e) : e; }
 
-void verify(Controller& c, const matrix& residual, const Deadline& deadline) {
+void verify(Law& c, const matrix& residual, const Deadline& deadline) {
   c.closed_loop_verified = true;
   c.verified_by = "symbolic";
   for (unsigned i = 0; i < residual.rows(); ++i) {
@@ -92,56 +99,100 @@ void verify(Controller& c, const matrix& residual, const Deadline& deadline) {
   }
 }
 
-std::optional<Controller> pch(const solution::Solution& sol, const Deadline& deadline) {
-  const model::Model& m = sol.pfaffian.matching.model;
-  if (sol.solutions.empty()) return std::nullopt;
-  auto Ha = shaped(sol.solutions[0]);
-  if (!Ha) return std::nullopt;
-  Controller c;
-  c.H_d = m.H + *Ha;
+matrix column(const std::vector<ex>& v) {
+  matrix m(static_cast<unsigned>(v.size()), 1);
+  for (unsigned i = 0; i < v.size(); ++i) m(i, 0) = v[i];
+  return m;
+}
+
+// PCH: H_d = H + H_a, u from the matching identity, the closed loop checked.
+Law pch_law(const model::Model& m, const ex& H_a, const Deadline& deadline) {
+  Law c;
+  c.H_d = m.H + H_a;
   const auto& x = m.coordinates;
   matrix target = m.J_d.sub(m.R_d).mul(gradient(c.H_d, x));
   matrix open = m.J.sub(m.R).mul(gradient(m.H, x));
   matrix u = left_solve(m.g, target.sub(open));
   for (unsigned i = 0; i < u.rows(); ++i) c.u.push_back(tidy(u(i, 0)));
-  matrix uu(static_cast<unsigned>(c.u.size()), 1);
-  for (unsigned i = 0; i < c.u.size(); ++i) uu(i, 0) = c.u[i];
-  verify(c, open.add(m.g.mul(uu)).sub(target), deadline);
+  verify(c, open.add(m.g.mul(column(c.u))).sub(target), deadline);
   return c;
 }
 
-std::optional<Controller> mechanical(const solution::Solution& sol, const Deadline& deadline) {
-  if (sol.solutions.empty()) return std::nullopt;
-  if (sol.kinetic && (sol.kinetic->status != "solved" || !sol.kinetic->verified)) return std::nullopt;
-  auto Vd = shaped(sol.solutions.back());
-  if (!Vd) return std::nullopt;
+struct Mechanics {
+  matrix Md, J2, Minv, Mdinv, MdMinv, pv;
+  ex H;  // p' M^-1 p / 2 + V
+};
+
+Mechanics mechanics(const solution::Solution& sol) {
   const model::Model& m = sol.pfaffian.matching.model;
+  const unsigned n = static_cast<unsigned>(m.coordinates.size());
+  Mechanics k;
+  k.Md = sol.kinetic && sol.kinetic->M_d ? *sol.kinetic->M_d : m.M_d;
+  k.J2 = sol.kinetic && sol.kinetic->J_2 ? *sol.kinetic->J_2 : matrix(n, n);
+  k.Minv = normal_matrix(m.M.inverse());
+  k.Mdinv = normal_matrix(k.Md.inverse());
+  k.MdMinv = normal_matrix(k.Md.mul(k.Minv));
+  k.pv = matrix(n, 1);
+  for (unsigned i = 0; i < n; ++i) k.pv(i, 0) = m.spec.p[i];
+  k.H = (k.pv.transpose().mul(k.Minv).mul(k.pv))(0, 0) / 2 + m.V;
+  return k;
+}
+
+// Mechanical: H_d = p' M_d^-1 p / 2 + V_d and tau of eq. (3a), the closed loop checked.
+Law mechanical_law(const model::Model& m, const Mechanics& k, const ex& V_d, const Deadline& deadline) {
   const auto& q = m.coordinates;
-  const auto& p = m.spec.p;
-  const unsigned n = static_cast<unsigned>(q.size());
-  matrix Md = sol.kinetic && sol.kinetic->M_d ? *sol.kinetic->M_d : m.M_d;
-  matrix J2 = sol.kinetic && sol.kinetic->J_2 ? *sol.kinetic->J_2 : matrix(n, n);
-  matrix Minv = normal_matrix(m.M.inverse()), Mdinv = normal_matrix(Md.inverse());
-  matrix MdMinv = normal_matrix(Md.mul(Minv));
-  matrix pv(n, 1);
-  for (unsigned i = 0; i < n; ++i) pv(i, 0) = p[i];
-  auto quad = [&](const matrix& W) { return (pv.transpose().mul(W).mul(pv))(0, 0) / 2; };
-  Controller c;
-  ex H = quad(Minv) + m.V;
-  c.H_d = quad(Mdinv) + *Vd;
+  Law c;
+  c.H_d = (k.pv.transpose().mul(k.Mdinv).mul(k.pv))(0, 0) / 2 + V_d;
   matrix G = m.G, Gt = m.G.transpose();
-  matrix dHdp = Mdinv.mul(pv);
-  matrix damping = J2.sub(G.mul(m.Kv).mul(Gt));
-  matrix inner = gradient(H, q).sub(MdMinv.mul(gradient(c.H_d, q))).add(damping.mul(dHdp));
+  matrix dHdp = k.Mdinv.mul(k.pv);
+  matrix damping = k.J2.sub(G.mul(m.Kv).mul(Gt));
+  matrix inner = gradient(k.H, q).sub(k.MdMinv.mul(gradient(c.H_d, q))).add(damping.mul(dHdp));
   // (G'G)^-1 G' w = the solution of G tau = w (w is in the range of G where matching holds).
   matrix tau = left_solve(G, inner);
   for (unsigned i = 0; i < tau.rows(); ++i) c.u.push_back(tidy(tau(i, 0)));
   // Closed loop p' = -grad_q H + G tau against -M_d M^-1 grad_q H_d + (J_2 - G Kv G') grad_p H_d.
-  matrix tt(static_cast<unsigned>(c.u.size()), 1);
-  for (unsigned i = 0; i < c.u.size(); ++i) tt(i, 0) = c.u[i];
-  matrix closed = G.mul(tt).sub(gradient(H, q));
-  matrix target = damping.mul(dHdp).sub(MdMinv.mul(gradient(c.H_d, q)));
+  matrix closed = G.mul(column(c.u)).sub(gradient(k.H, q));
+  matrix target = damping.mul(dHdp).sub(k.MdMinv.mul(gradient(c.H_d, q)));
   verify(c, closed.sub(target), deadline);
+  return c;
+}
+
+std::optional<Controller> build(const solution::Solution& sol, const Deadline& deadline) {
+  const model::Model& m = sol.pfaffian.matching.model;
+  const bool mech = m.spec.kind == spec::Kind::mechanical;
+  if (sol.solutions.empty()) return std::nullopt;
+  if (mech && sol.kinetic && (sol.kinetic->status != "solved" || !sol.kinetic->verified)) return std::nullopt;
+  const solution::Solved& s = mech ? sol.solutions.back() : sol.solutions[0];
+  if (!complete(s)) return std::nullopt;
+
+  std::optional<Mechanics> k;
+  if (mech) k = mechanics(sol);
+  auto law = [&](const ex& phi) {
+    return mech ? mechanical_law(m, *k, phi + *s.particular, deadline) : pch_law(m, phi + *s.particular, deadline);
+  };
+  Controller c;
+  c.general = law(symbolic_phi(s));
+
+  detail::Shaping shaping{m.coordinates, mech ? *s.particular : m.H + *s.particular, invariants_of(s),
+                          m.equilibrium, m.parameter_values};
+  c.equilibrium = detail::choose_phi(shaping, m.spec, deadline);
+  Equilibrium& eq = c.equilibrium;
+  // The whole H_d, in (x) or (q, p), at x* (and p = 0).
+  eq.coordinates = m.coordinates;
+  eq.point = m.equilibrium;
+  if (mech && eq.given)
+    for (const auto& p : m.spec.p) {
+      eq.coordinates.push_back(p);
+      eq.point[p] = 0;
+    }
+  if (!eq.assignable) return c;
+  Law chosen = law(detail::phi_of_x(eq, shaping.invariants));
+  detail::check_minimum(eq, chosen.H_d, eq.coordinates, eq.point, m.parameter_values, deadline);
+  if (eq.assignable && chosen.closed_loop_verified) c.chosen = std::move(chosen);
+  else if (eq.assignable) {
+    eq.assignable = false;
+    eq.reason = "the closed loop with the chosen Phi did not verify";
+  }
   return c;
 }
 
@@ -149,11 +200,10 @@ std::optional<Controller> mechanical(const solution::Solution& sol, const Deadli
 
 std::optional<Controller> build_controller(const solution::Solution& s, const Deadline& deadline) {
   try {
-    switch (s.pfaffian.matching.model.spec.kind) {
-      case spec::Kind::pch: return pch(s, deadline);
-      case spec::Kind::mechanical: return mechanical(s, deadline);
-      case spec::Kind::pde: return std::nullopt;
-    }
+    if (s.pfaffian.matching.model.spec.kind == spec::Kind::pde) return std::nullopt;
+    return build(s, deadline);
+  } catch (const UserError&) {
+    throw;
   } catch (const Timeout&) {
     Controller c;
     c.reason = "time limit reached while building the controller";

@@ -189,5 +189,11 @@ UserError state_dependent(const Loc& l, std::string_view what) {
   return {"state_dependent", l, std::string(what)};
 }
 
+UserError phi_arguments(const Loc& l, std::string_view names, std::string_view allowed) {
+  return {"phi_arguments", l,
+          fmt::format("'Phi' must be a function of the invariants only, but it uses {}", names),
+          fmt::format("write it in {} and the parameters", allowed)};
+}
+
 }  // namespace errors
 }  // namespace idapbc

@@ -27,6 +27,48 @@ nlohmann::json matrix_json(const GiNaC::matrix& m) {
   return a;
 }
 
+nlohmann::json numbers(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(x);
+  return a;
+}
+
+nlohmann::json equilibrium_json(const control::Equilibrium& e) {
+  nlohmann::json j;
+  j["assignable"] = e.assignable;
+  if (!e.reason.empty()) j["reason"] = e.reason;
+  if (!e.given) return j;
+  nlohmann::json x = nlohmann::json::object();
+  for (const auto& s : e.coordinates) {
+    auto it = e.point.find(s);
+    if (it != e.point.end()) x[s.get_name()] = to_string(it->second);
+  }
+  j["x"] = x;
+  j["invariants_at_x"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < e.xi_star.size(); ++k)
+    j["invariants_at_x"].push_back(nlohmann::json{{"name", e.xi[k].get_name()}, {"value", to_string(e.xi_star[k])}});
+  if (e.Phi) {
+    j["Phi"] = to_string(*e.Phi);
+    j["Phi_source"] = e.user_Phi ? "spec" : "chosen";
+  }
+  if (!e.a.empty()) {
+    j["a"] = nlohmann::json::array();
+    for (const auto& a : e.a) j["a"].push_back(to_string(a));
+  }
+  if (e.kappa) j["kappa"] = to_string(*e.kappa);
+  j["grad_zero"] = e.grad_zero ? nlohmann::json(*e.grad_zero) : nlohmann::json(nullptr);
+  if (e.grad_zero && *e.grad_zero) j["grad_zero_verified_by"] = e.grad_verified_by;
+  j["hessian_positive"] = e.hessian_positive ? nlohmann::json(*e.hessian_positive) : nlohmann::json(nullptr);
+  if (!e.eigenvalues.empty()) j["hessian_eigenvalues"] = numbers(e.eigenvalues);
+  if (!e.restricted_hessian.empty()) {
+    nlohmann::json r = nlohmann::json::array();
+    for (const auto& row : e.restricted_hessian) r.push_back(numbers(row));
+    j["restricted_hessian"] = r;
+    j["restricted_eigenvalues"] = numbers(e.restricted_eigenvalues);
+  }
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json solution_json(const solution::Solution& sol, const std::optional<control::Controller>& c) {
@@ -107,15 +149,21 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     if (!sol.solutions.empty() && sol.solutions.back().status != "unsolved" && sol.solutions.back().particular)
       j["V_d"] = solution::general_solution(sol.solutions.back());
   }
-  if (c && !c->u.empty()) {
-    j["H_d"] = to_string(c->H_d);
+  if (c && !c->general.u.empty()) {
+    const control::Law& law = c->law();
+    j["H_d"] = to_string(law.H_d);
     nlohmann::json cj;
     cj["u"] = nlohmann::json::array();
-    for (const auto& u : c->u) cj["u"].push_back(to_string(u));
-    cj["closed_loop_verified"] = c->closed_loop_verified;
-    if (c->closed_loop_verified) cj["verified_by"] = c->verified_by;
-    cj["Phi"] = "free: any smooth function of the invariants (choose it for a strict minimum at x*)";
+    for (const auto& u : law.u) cj["u"].push_back(to_string(u));
+    cj["closed_loop_verified"] = law.closed_loop_verified;
+    if (law.closed_loop_verified) cj["verified_by"] = law.verified_by;
+    cj["Phi"] = c->equilibrium.Phi && c->chosen ? to_string(*c->equilibrium.Phi)
+                                                : "free: any smooth function of the invariants";
+    cj["H_d_general"] = to_string(c->general.H_d);
+    cj["u_general"] = nlohmann::json::array();
+    for (const auto& u : c->general.u) cj["u_general"].push_back(to_string(u));
     j["controller"] = cj;
+    j["equilibrium"] = equilibrium_json(c->equilibrium);
   }
   j["timing_ms"] = sol.milliseconds;
   return j;
@@ -148,10 +196,22 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
     if (k.M_d_positive) os << "  M_d positive definite at the equilibrium: " << (*k.M_d_positive ? "yes" : "no") << "\n";
     if (k.status == "solved") os << "  verified (for all p, with J_2): " << (k.verified ? "yes" : "no") << "\n";
   }
-  if (c && !c->u.empty()) {
-    os << "H_d = " << to_string(c->H_d) << "\n";
-    for (std::size_t i = 0; i < c->u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(c->u[i]) << "\n";
-    os << "closed loop = target: " << (c->closed_loop_verified ? "yes (" + c->verified_by + ")" : "no") << "\n";
+  if (c && !c->general.u.empty()) {
+    const auto& e = c->equilibrium;
+    const control::Law& law = c->law();
+    if (c->chosen && e.Phi) os << "Phi = " << to_string(*e.Phi) << (e.user_Phi ? "    [from the spec]\n" : "    [chosen]\n");
+    os << "H_d = " << to_string(law.H_d) << "\n";
+    for (std::size_t i = 0; i < law.u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(law.u[i]) << "\n";
+    os << "closed loop = target: " << (law.closed_loop_verified ? "yes (" + law.verified_by + ")" : "no") << "\n";
+    os << "equilibrium: " << (e.assignable ? "assigned" : "not assigned");
+    if (!e.reason.empty()) os << " (" << e.reason << ")";
+    os << "\n";
+    if (e.grad_zero) os << "  grad H_d(x*) = 0: " << (*e.grad_zero ? "yes (" + e.grad_verified_by + ")" : "no") << "\n";
+    if (!e.eigenvalues.empty()) {
+      os << "  Hessian eigenvalues at x*:";
+      for (double v : e.eigenvalues) os << fmt::format(" {:.6g}", v);
+      os << (e.hessian_positive && *e.hessian_positive ? "  (positive definite)\n" : "\n");
+    }
   }
   os << fmt::format("time: {:.1f} ms\n", sol.milliseconds);
   return os.str();

@@ -95,7 +95,7 @@ std::string latex_function(const std::string& n) {
 
 class Printer {
  public:
-  explicit Printer(Style s) : latex_(s == Style::latex) {}
+  explicit Printer(Style s) : style_(s), latex_(s == Style::latex) {}
 
   std::string str(const GiNaC::ex& e, int context = 0) {
     auto [neg, a] = split_sign(e);
@@ -148,7 +148,16 @@ class Printer {
       const std::string& n = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
       return latex_ ? tex_name(n) : n;
     }
-    if (e == GiNaC::Pi) return latex_ ? "\\pi" : "Pi";
+    if (e == GiNaC::Pi) {
+      switch (style_) {
+        case Style::latex: return "\\pi";
+        case Style::c: return "3.14159265358979323846";
+        case Style::python: return "np.pi";
+        case Style::matlab: return "pi";
+        case Style::input: break;
+      }
+      return "Pi";
+    }
     if (GiNaC::is_a<GiNaC::function>(e) && !GiNaC::is_a<GiNaC::fderivative>(e)) return call(e);
     std::ostringstream os;
     if (latex_) os << GiNaC::latex << e;
@@ -158,13 +167,11 @@ class Printer {
 
   std::string number(const GiNaC::numeric& n, int context) {
     if (n.is_rational() && !n.is_integer()) {
-      std::string p = num_str(n.numer()), q = num_str(n.denom());
+      std::string p = integer(n.numer()), q = integer(n.denom());
       if (latex_) return "\\frac{" + p + "}{" + q + "}";
-      return context >= kMul ? "(" + p + "/" + q + ")" : p + "/" + q;
+      return context >= kMul || code() ? "(" + p + "/" + q + ")" : p + "/" + q;
     }
-    std::ostringstream os;
-    os << n;
-    std::string s = os.str();
+    std::string s = n.is_integer() ? integer(n) : num_str(n);
     if (n.is_real() && n.is_negative() && context > kAdd) return paren(s);
     return s;
   }
@@ -173,6 +180,11 @@ class Printer {
     const std::string n = GiNaC::ex_to<GiNaC::function>(e).get_name();
     std::string args;
     for (std::size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + str(e.op(i));
+    if (style_ == Style::c && n == "abs") return "fabs(" + args + ")";
+    if (style_ == Style::python && is_builtin(n)) {
+      std::string f = n == "asin" ? "arcsin" : n == "acos" ? "arccos" : n == "atan" ? "arctan" : n;
+      return "np." + f + "(" + args + ")";
+    }
     if (!latex_) return n + "(" + args + ")";
     if (n == "exp") return "e^{" + args + "}";
     if (n == "abs") return "\\left|" + args + "\\right|";
@@ -186,7 +198,8 @@ class Printer {
     if (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_negative())
       return product(e, context);  // 1/b^-x
     if (x == GiNaC::numeric(1, 2))
-      return latex_ ? "\\sqrt{" + str(b) + "}" : "sqrt(" + str(b) + ")";
+      return latex_ ? "\\sqrt{" + str(b) + "}" : (style_ == Style::python ? "np.sqrt(" : "sqrt(") + str(b) + ")";
+    if (style_ == Style::c) return "pow(" + str(b) + ", " + str(x) + ")";
     std::string xs;
     bool simple_exp = GiNaC::is_a<GiNaC::symbol>(x) ||
                       (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_pos_integer());
@@ -202,7 +215,7 @@ class Printer {
       return base(b) + "^{" + xs + "}";
     }
     xs = simple_exp ? str(x, kAtom) : "(" + str(x) + ")";
-    return base(b) + "^" + xs;
+    return base(b) + (style_ == Style::python ? "**" : "^") + xs;
   }
 
   std::string base(const GiNaC::ex& b) {
@@ -237,7 +250,7 @@ class Printer {
       std::vector<std::string> parts;
       for (const auto& f : fs) parts.push_back(str(f, kMul));
       std::sort(parts.begin(), parts.end(), natural_less);
-      if (c != 1 || parts.empty()) parts.insert(parts.begin(), num_str(c));
+      if (c != 1 || parts.empty()) parts.insert(parts.begin(), integer(c));
       std::string s;
       for (const auto& p : parts) s += (s.empty() ? "" : (latex_ ? " " : "*")) + p;
       return std::make_pair(s, parts.size());
@@ -261,6 +274,16 @@ class Printer {
     return s;
   }
 
+  bool code() const { return style_ == Style::c || style_ == Style::python || style_ == Style::matlab; }
+
+  // Integers: in C as doubles (1.0), so that no division is integer division.
+  std::string integer(const GiNaC::numeric& n) const {
+    std::string s = num_str(n);
+    if (style_ == Style::c && n.is_integer()) s += ".0";
+    return s;
+  }
+
+  Style style_;
   bool latex_;
 };
 

@@ -1,15 +1,16 @@
 // Numeric helpers of the model checks: eigenvalues of small symmetric
 // matrices (cyclic Jacobi rotations; Golub & Van Loan, sec. 8.5).
+#include <algorithm>
 #include <cmath>
 
 #include "idapbc/model/model.hpp"
 
 namespace idapbc::model {
 
-double min_eigenvalue(const std::vector<std::vector<double>>& in) {
+std::vector<double> eigenvalues(const std::vector<std::vector<double>>& in) {
   std::vector<std::vector<double>> a = in;
   const std::size_t n = a.size();
-  if (n == 0) return 0;
+  if (n == 0) return {};
   for (int sweep = 0; sweep < 100; ++sweep) {
     double off = 0;
     for (std::size_t i = 0; i < n; ++i)
@@ -34,9 +35,15 @@ double min_eigenvalue(const std::vector<std::vector<double>>& in) {
       }
     }
   }
-  double m = a[0][0];
-  for (std::size_t i = 1; i < n; ++i) m = std::min(m, a[i][i]);
-  return m;
+  std::vector<double> d(n);
+  for (std::size_t i = 0; i < n; ++i) d[i] = a[i][i];
+  std::sort(d.begin(), d.end());
+  return d;
+}
+
+double min_eigenvalue(const std::vector<std::vector<double>>& a) {
+  auto d = eigenvalues(a);
+  return d.empty() ? 0 : d.front();
 }
 
 }  // namespace idapbc::model

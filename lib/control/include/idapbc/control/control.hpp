@@ -1,18 +1,24 @@
-// The control stage: H_d and the feedback law, with the free function Phi
-// of the invariants kept symbolic (its choice is the equilibrium
-// assignment's job), and the closed loop checked symbolically.
+// The control stage: H_d, the choice of the free function Phi that makes
+// the desired equilibrium a strict minimum of H_d, and the feedback law,
+// with the closed loop checked symbolically.
 //
 // PCH:        H_d = H + Phi(xi) + H_p,
 //             u = (g'g)^-1 g' ((J_d - R_d) grad H_d - (J - R) grad H).
 // Mechanical: H_d = p' M_d^-1 p / 2 + V_d, V_d = Phi(xi) + V_p, and the paper's eq. (3a)
 //             tau = (G'G)^-1 G' (grad_q H - M_d M^-1 grad_q H_d + (J_2 - G K_v G') M_d^-1 p).
 // The closed loop is compared with the target (J_d - R_d) grad H_d (for mechanical systems
-// the target of the paper's eq. 2a); the difference must vanish identically, Phi included.
+// the target of the paper's eq. 2a); the difference must vanish identically.
+//
+// Equilibrium assignment: with E = H + H_p (PCH) or V_p (mechanical, in q), the spec's Phi
+// or Phi(xi) = a'(xi - xi*) + kappa |xi - xi*|^2 / 2 with a solving grad H_d(x*) = 0
+// (linear) and kappa > 0 making the Hessian of H_d at x* positive definite. That is possible
+// iff the Hessian of E + a'xi restricted to the kernel of the invariants' Jacobian at x* is
+// positive definite (Finsler's lemma); otherwise no Phi gives a strict minimum with a positive
+// definite Hessian, and the restricted Hessian is reported instead of a controller.
 #pragma once
 
 #include <ginac/ginac.h>
 
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,15 +27,45 @@
 
 namespace idapbc::control {
 
-struct Controller {
-  GiNaC::ex H_d;                      // with Phi(xi) symbolic
+// H_d and u for one choice of Phi.
+struct Law {
+  GiNaC::ex H_d;
   std::vector<GiNaC::ex> u;           // one per input
   bool closed_loop_verified = false;  // closed loop == target, identically
   std::string verified_by;
-  std::string reason;                 // when no controller is given
 };
 
-// Nullopt when the solution is not complete (nothing to build on).
+struct Equilibrium {
+  bool given = false;                 // the spec has design.equilibrium
+  bool assignable = false;            // a Phi was found (or given) with a strict minimum at x*
+  std::string reason;                 // why not
+  GiNaC::exmap point;                 // x* (mechanical: q* and p = 0)
+  std::vector<GiNaC::symbol> coordinates;  // of the point, in order
+  std::vector<GiNaC::symbol> xi;      // names of the invariants in Phi: xi1, xi2, ...
+  std::vector<GiNaC::ex> xi_star;     // the invariants at x*
+  std::optional<GiNaC::ex> Phi;       // the chosen Phi(xi1, ...)
+  bool user_Phi = false;              // given by the spec
+  std::vector<GiNaC::ex> a;           // linear coefficients (automatic choice)
+  std::optional<GiNaC::ex> kappa;     // quadratic gain (automatic choice)
+  std::optional<bool> grad_zero;      // grad H_d(x*) = 0, symbolically
+  std::string grad_verified_by;
+  std::optional<bool> hessian_positive;  // at the parameter values
+  std::vector<double> eigenvalues;    // of the Hessian of H_d at x*, ascending
+  std::vector<std::vector<double>> restricted_hessian;  // on the kernel of d xi(x*)
+  std::vector<double> restricted_eigenvalues;
+};
+
+struct Controller {
+  Law general;                        // Phi symbolic
+  std::optional<Law> chosen;          // with the chosen Phi (when assignable)
+  Equilibrium equilibrium;
+  std::string reason;                 // when something could not be built
+  // The law to report: the chosen one if any, else the general one.
+  const Law& law() const { return chosen ? *chosen : general; }
+};
+
+// Nullopt when the solution is not complete (nothing to build on). Throws
+// UserError for a bad design.Phi.
 std::optional<Controller> build_controller(const solution::Solution& s, const Deadline& deadline);
 
 }  // namespace idapbc::control

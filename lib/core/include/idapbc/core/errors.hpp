@@ -66,4 +66,7 @@ UserError rank_deficient(const Loc&, std::string_view matrix, unsigned expected,
 UserError singular(const Loc&, std::string_view matrix);
 UserError state_dependent(const Loc&, std::string_view what);
 
+// Design choices checked after solving
+UserError phi_arguments(const Loc&, std::string_view names, std::string_view allowed);
+
 }  // namespace idapbc::errors

@@ -11,9 +11,12 @@
 
 namespace idapbc::expr {
 
-enum class Style { input, latex };
+// input: the spec's syntax (parses back); latex; and source code for the
+// code emitters: c (doubles, pow, fabs), python (NumPy: np.sin, **),
+// matlab (Octave/MATLAB scalars: ^, pi).
+enum class Style { input, latex, c, python, matlab };
 
-// The expression in the spec's input syntax (parses back) or in LaTeX.
+// The expression in the given style.
 std::string print(const GiNaC::ex& e, Style style = Style::input);
 
 // True when the canonical form of `e` starts with a minus sign.

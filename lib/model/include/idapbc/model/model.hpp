@@ -37,5 +37,7 @@ Model build_model(const spec::Spec& spec);
 
 // Smallest eigenvalue of a symmetric matrix of numbers (Jacobi's method).
 double min_eigenvalue(const std::vector<std::vector<double>>& a);
+// All eigenvalues of a symmetric matrix of numbers, ascending.
+std::vector<double> eigenvalues(const std::vector<std::vector<double>>& a);
 
 }  // namespace idapbc::model

@@ -1,0 +1,313 @@
+// Equilibrium assignment: Phi such that x* is a strict minimum of H_d.
+#include "equilibrium.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "idapbc/core/errors.hpp"
+#include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/parse.hpp"
+#include "idapbc/expr/print.hpp"
+#include "idapbc/model/model.hpp"
+
+namespace idapbc::control::detail {
+
+namespace {
+
+using GiNaC::ex;
+using Dense = std::vector<std::vector<double>>;
+
+ex at(const ex& e, const GiNaC::exmap& point) {
+  return GiNaC::normal(e.subs(point, GiNaC::subs_options::no_pattern));
+}
+
+GiNaC::exmap merged(const GiNaC::exmap& a, const GiNaC::exmap& b) {
+  GiNaC::exmap m = a;
+  m.insert(b.begin(), b.end());
+  return m;
+}
+
+// Every entry as a number at the parameter values, or nullopt.
+std::optional<Dense> numeric(const std::vector<std::vector<ex>>& m, const GiNaC::exmap& values) {
+  Dense d(m.size());
+  for (std::size_t i = 0; i < m.size(); ++i)
+    for (const ex& e : m[i]) {
+      auto v = expr::evaluate(e, values);
+      if (!v || !std::isfinite(*v)) return std::nullopt;
+      d[i].push_back(*v);
+    }
+  return d;
+}
+
+double scale_of(const Dense& m) {
+  double s = 1;
+  for (const auto& r : m)
+    for (double v : r) s = std::max(s, std::abs(v));
+  return s;
+}
+
+bool positive(const std::vector<double>& eig, double scale) {
+  return !eig.empty() && eig.front() > 1e-9 * scale;
+}
+
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+// An orthonormal basis of the kernel of `rows` (k x n), by Gram-Schmidt.
+std::vector<std::vector<double>> kernel(const Dense& rows, std::size_t n) {
+  std::vector<std::vector<double>> range, ker;
+  const double tol = 1e-9 * scale_of(rows);
+  auto reduce = [](std::vector<double> v, const std::vector<std::vector<double>>& basis) {
+    for (const auto& b : basis) {
+      double c = dot(v, b);
+      for (std::size_t i = 0; i < v.size(); ++i) v[i] -= c * b[i];
+    }
+    return v;
+  };
+  auto add = [](std::vector<double> v, std::vector<std::vector<double>>& to, double tol) {
+    double norm = std::sqrt(dot(v, v));
+    if (norm <= tol) return false;
+    for (double& x : v) x /= norm;
+    to.push_back(std::move(v));
+    return true;
+  };
+  for (const auto& r : rows) add(reduce(r, range), range, tol);
+  for (std::size_t i = 0; i < n && range.size() + ker.size() < n; ++i) {
+    std::vector<double> e(n, 0.0);
+    e[i] = 1;
+    add(reduce(reduce(e, range), ker), ker, 1e-9);
+  }
+  return ker;
+}
+
+std::vector<std::vector<ex>> hessian(const ex& f, const std::vector<GiNaC::symbol>& x) {
+  std::vector<std::vector<ex>> h(x.size(), std::vector<ex>(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    ex fi = f.diff(x[i]);
+    for (std::size_t j = i; j < x.size(); ++j) h[i][j] = h[j][i] = fi.diff(x[j]);
+  }
+  return h;
+}
+
+std::string names_of(const std::vector<GiNaC::symbol>& xi) {
+  std::string s;
+  for (std::size_t k = 0; k < xi.size(); ++k)
+    s += (k == 0 ? "" : k + 1 == xi.size() ? " and " : ", ") + xi[k].get_name();
+  return s.empty() ? "constants" : s;
+}
+
+// The user's Phi, parsed with xi1..xik declared. Throws UserError.
+ex parse_phi(const spec::Text& text, const spec::Spec& spec, std::vector<GiNaC::symbol>& xi) {
+  expr::SymbolTable table = spec.symbols;
+  for (auto& s : xi) s = table.declare_symbol(s.get_name(), expr::NameKind::variable, text.where);
+  ex phi = expr::parse(text.text, table, text.where);
+  std::vector<std::string> bad;
+  for (const auto& [name, entry] : table.entries()) {
+    if (entry.kind == expr::NameKind::parameter || entry.kind == expr::NameKind::variable) continue;
+    if (!GiNaC::is_a<GiNaC::symbol>(entry.value)) continue;
+    if (phi.has(entry.value)) bad.push_back("'" + name + "'");
+  }
+  if (!expr::unknown_function_calls(phi).empty()) bad.push_back("an unknown function");
+  if (!bad.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < bad.size(); ++i) list += (i ? ", " : "") + bad[i];
+    throw errors::phi_arguments(text.where, list, names_of(xi));
+  }
+  return phi;
+}
+
+}  // namespace
+
+GiNaC::ex phi_of_x(const Equilibrium& e, const std::vector<GiNaC::ex>& invariants) {
+  GiNaC::exmap m;
+  for (std::size_t k = 0; k < e.xi.size(); ++k) m[e.xi[k]] = invariants[k];
+  return e.Phi ? e.Phi->subs(m, GiNaC::subs_options::no_pattern) : ex(0);
+}
+
+Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline& deadline) {
+  Equilibrium eq;
+  const std::size_t n = s.coordinates.size(), k = s.invariants.size();
+  for (std::size_t i = 0; i < k; ++i) eq.xi.push_back(GiNaC::symbol(fmt::format("xi{}", i + 1)));
+  if (spec.Phi) {
+    eq.Phi = parse_phi(*spec.Phi, spec, eq.xi);  // xi now the table's symbols
+    eq.user_Phi = true;
+  }
+  eq.given = !s.point.empty();
+  if (!eq.given) {
+    eq.reason = "no equilibrium given (design.equilibrium)";
+    return eq;
+  }
+  for (const ex& inv : s.invariants) eq.xi_star.push_back(at(inv, s.point));
+  if (eq.user_Phi) {
+    eq.assignable = true;  // decided by check_minimum
+    return eq;
+  }
+
+  // grad H_d(x*) = g0 + Jx' a = 0: a from the normal equations (Jx Jx') a = -Jx g0,
+  // consistent for any x*; whether the residual vanishes is checked next.
+  std::vector<ex> g0(n);
+  std::vector<std::vector<ex>> Jx(k, std::vector<ex>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    deadline.check();
+    g0[i] = at(s.E.diff(s.coordinates[i]), s.point);
+    for (std::size_t j = 0; j < k; ++j) Jx[j][i] = at(s.invariants[j].diff(s.coordinates[i]), s.point);
+  }
+  std::vector<GiNaC::symbol> a(k);
+  GiNaC::lst eqs, unknowns;
+  for (std::size_t j = 0; j < k; ++j) {
+    a[j] = GiNaC::symbol(fmt::format("a{}", j + 1));
+    unknowns.append(a[j]);
+  }
+  for (std::size_t l = 0; l < k; ++l) {
+    ex lhs = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      ex gi = g0[i];
+      for (std::size_t j = 0; j < k; ++j) gi += Jx[j][i] * a[j];
+      lhs += Jx[l][i] * gi;
+    }
+    eqs.append(lhs == 0);
+  }
+  GiNaC::exmap asol;
+  if (k > 0) {
+    ex sol;
+    try {
+      sol = GiNaC::lsolve(eqs, unknowns);
+    } catch (const std::exception&) {
+      sol = GiNaC::lst{};
+    }
+    for (std::size_t j = 0; j < sol.nops(); ++j) asol[sol.op(j).lhs()] = sol.op(j).rhs();
+    for (auto& [sym, val] : asol) val = GiNaC::normal(val.subs(asol));
+    for (const auto& sym : a)
+      if (!asol.count(sym) || asol[sym].has(sym)) asol[sym] = 0;  // free: any value, take 0
+    for (auto& [sym, val] : asol) val = GiNaC::normal(val.subs(asol));
+  }
+  for (const auto& sym : a) eq.a.push_back(asol[sym]);
+  std::vector<ex> residual(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    residual[i] = g0[i];
+    for (std::size_t j = 0; j < k; ++j) residual[i] += Jx[j][i] * eq.a[j];
+    residual[i] = GiNaC::normal(residual[i]);
+  }
+  bool exact = true, approximately = true;
+  for (const ex& r : residual) {
+    if (!expr::zero_evidence(r).empty()) continue;
+    exact = false;
+    auto v = expr::evaluate(r, s.parameters);
+    if (!v || std::abs(*v) > 1e-9) approximately = false;
+  }
+  if (!exact && !approximately) {
+    std::string g;
+    for (std::size_t i = 0; i < n; ++i) g += (i ? ", " : "") + expr::print(residual[i]);
+    eq.reason = fmt::format(
+        "no Phi makes grad H_d vanish at x*: grad H_d(x*) = [{}] for the best choice of Phi's "
+        "gradient; x* is not an equilibrium any Phi(xi) can assign",
+        g);
+    return eq;
+  }
+
+  // Hessian of E + a'xi at x*, restricted to the kernel of Jx.
+  ex Ea = s.E;
+  for (std::size_t j = 0; j < k; ++j) Ea += eq.a[j] * s.invariants[j];
+  std::vector<std::vector<ex>> H = hessian(Ea, s.coordinates);
+  for (auto& row : H)
+    for (ex& h : row) h = at(h, s.point);
+  auto B = numeric(H, s.parameters);
+  auto J = numeric(Jx, merged(s.point, s.parameters));
+  if (!B || !J) {
+    eq.reason = "the Hessian at x* has no numeric value (give every parameter a value)";
+    return eq;
+  }
+  auto Z = kernel(*J, n);
+  Dense R(Z.size(), std::vector<double>(Z.size()));
+  for (std::size_t p = 0; p < Z.size(); ++p)
+    for (std::size_t q = 0; q < Z.size(); ++q) {
+      double v = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j) v += Z[p][i] * (*B)[i][j] * Z[q][j];
+      R[p][q] = v;
+    }
+  eq.restricted_hessian = R;
+  eq.restricted_eigenvalues = model::eigenvalues(R);
+  const double scale = scale_of(*B);
+  if (!Z.empty() && !positive(eq.restricted_eigenvalues, scale)) {
+    const double low = eq.restricted_eigenvalues.front();
+    const bool singular = std::abs(low) <= 1e-9 * scale;
+    if (singular) eq.restricted_eigenvalues.front() = 0;
+    eq.reason = fmt::format(
+        "no Phi makes x* a strict minimum: the Hessian of H_d at x* restricted to the kernel of "
+        "the invariants' Jacobian (the directions Phi cannot shape) {}",
+        singular ? "is singular (eigenvalue 0)" : fmt::format("has the negative eigenvalue {:.6g}", low));
+    return eq;
+  }
+  // kappa = 1, 10, 100, ...: the first that makes B + kappa Jx'Jx positive definite.
+  for (int e = 0; e <= 12; ++e) {
+    double kappa = std::pow(10.0, e);
+    Dense C = *B;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t l = 0; l < k; ++l) C[i][j] += kappa * (*J)[l][i] * (*J)[l][j];
+    if (positive(model::eigenvalues(C), scale)) {
+      eq.kappa = GiNaC::pow(10, e);
+      break;
+    }
+  }
+  if (!eq.kappa) {
+    eq.reason = "no gain kappa <= 1e12 makes the Hessian of H_d at x* positive definite";
+    return eq;
+  }
+  ex phi = 0;
+  for (std::size_t j = 0; j < k; ++j) {
+    ex d = eq.xi[j] - eq.xi_star[j];
+    phi += eq.a[j] * d + *eq.kappa * GiNaC::pow(d, 2) / 2;
+  }
+  eq.Phi = phi;
+  eq.assignable = true;
+  return eq;
+}
+
+void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC::symbol>& x,
+                   const GiNaC::exmap& point, const GiNaC::exmap& parameters, const Deadline& deadline) {
+  bool zero = true;
+  e.grad_verified_by = "symbolic";
+  for (const auto& xi : x) {
+    deadline.check();
+    ex g = at(H_d.diff(xi), point);
+    std::string ev = expr::zero_evidence(g);
+    if (!ev.empty()) {
+      if (ev == "numeric" && e.grad_verified_by == "symbolic") e.grad_verified_by = "numeric";
+      continue;
+    }
+    auto v = expr::evaluate(g, parameters);
+    if (v && std::abs(*v) <= 1e-9) {
+      e.grad_verified_by = "numeric at the parameter values";
+      continue;
+    }
+    zero = false;
+  }
+  e.grad_zero = zero;
+  auto H = hessian(H_d, x);
+  for (auto& row : H)
+    for (ex& h : row) h = at(h, point);
+  auto B = numeric(H, parameters);
+  if (B) {
+    e.eigenvalues = model::eigenvalues(*B);
+    e.hessian_positive = positive(e.eigenvalues, scale_of(*B));
+  }
+  if (!zero) {
+    e.assignable = false;
+    if (e.reason.empty()) e.reason = "grad H_d(x*) is not zero with this Phi";
+  } else if (!e.hessian_positive) {
+    e.assignable = false;
+    if (e.reason.empty())
+      e.reason = B ? fmt::format("the Hessian of H_d at x* is not positive definite (eigenvalue {:.6g})",
+                                 e.eigenvalues.front())
+                   : "the Hessian at x* has no numeric value (give every parameter a value)";
+  }
+}
+
+}  // namespace idapbc::control::detail
