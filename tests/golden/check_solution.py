@@ -27,7 +27,32 @@ Nothing the tool claims is trusted (its `verified` flag in particular).  For eve
   X_a + f_a d/du has larger rank than that of the X_a (a vertical direction is generated);
   the obstruction must not vanish identically, and for two commuting operators it is
   compared with X_1 f_2 - X_2 f_1;
-* `expect: {status, invariants}` in the spec, and the exit status of the tool.
+* `expect: {status, invariants}` in the spec, and the exit status of the tool;
+* the controller, read against this checker's own reading of the spec (lets substituted;
+  K_v = design.Kv, default the identity as in the spec reader; momenta p1..pn unless
+  `mechanical.p`).  When `equilibrium.assignable` is true:
+  - PCH: (J - R) grad H + g u == (J_d - R_d) grad H_d, and H_d - H solves the matching PDEs
+    g_perp (J_d - R_d) grad H_a = g_perp ((J - R) - (J_d - R_d)) grad H (g_perp from an SVD
+    of g at each point);
+  - mechanical (eq. (2a)): M_d, J_2 from the JSON (M_d symmetric and equal to the spec's
+    design where it has no unknowns, J_2 skew), q' = M^-1 p == M^-1 M_d grad_p H_d,
+    H_d == p' M_d^-1 p / 2 + V_d, p' = -grad_q H + G u == -M_d M^-1 grad_q H_d +
+    (J_2 - G K_v G') grad_p H_d, and V_d = H_d(p = 0) solves G_perp (grad V - M_d M^-1
+    grad V_d) = 0;
+  - H_d == H_d_general (and V_d) with Phi := equilibrium.Phi; equilibrium.x == the spec's x*;
+  - grad H_d(x*) = 0 (symbolic if cheap, always numerically at the parameter values, 1e-9);
+  - the Hessian of H_d at x* is positive definite (mpmath eigsy) and equals
+    hessian_eigenvalues to 1e-6 relative.
+  The identities are checked at 20 random points (random parameter values, every fourth
+  point at the spec's values), mpmath at 30 digits, relative tolerance 1e-15.
+  When it is false: `reason` must be non-empty; with H_d0 = H_d_general (PCH) or V_d
+  (mechanical) with Phi := 0 and the invariants = the arguments of Phi, either
+  grad H_d0(x*) is not in the row space of the invariants' Jacobian (no Phi gives a
+  critical point), or, with a the least-squares grad Phi(xi*) (compared with the JSON's a),
+  the Hessian of H_d0 + a.xi at x* restricted to the kernel of that Jacobian has an
+  eigenvalue <= 1e-9 (its inertia is compared with restricted_eigenvalues), or M_d(q*) is
+  not positive definite.  Otherwise the claim is refuted with an explicit
+  Phi = a.(xi - xi*) + kappa |xi - xi*|^2 / 2.
 
 All numerical checks: mpmath at 50 digits, >= 10 random points with random positive
 parameter values in [0.3, 2], poles skipped, relative tolerance 1e-30.
@@ -625,6 +650,807 @@ def compare_rows(rep, pdes, indep, parser, all_params, pts):
     return True
 
 
+# --------------------------------------------------------------------------- controller
+
+CDPS = 30                        # working precision of the controller checks
+CTOL = mpmath.mpf(10) ** -15     # relative tolerance of the identities at 30 digits
+CPOINTS = 20                     # random points per identity (random parameters too)
+
+
+class CtlSpec:
+    """This checker's own reading of the spec's model and design (lets substituted)."""
+
+    def __init__(self, spec):
+        raw = spec.raw
+        P = spec.parser
+        self.P = P
+        design = raw.get("design") if isinstance(raw.get("design"), dict) else {}
+        self.design = design
+        self.values = {}
+        for k, v in (raw.get("parameters") or {}).items():
+            if v is not None and not isinstance(v, bool):
+                self.values[P.symbol(str(k))] = v
+        self.params = [P.symbol(p) for p in spec.params]
+        self.kind = "pch" if "states" in raw else ("mechanical" if "mechanical" in raw
+                                                   else "pde")
+
+        def mat(rows, where):
+            if not isinstance(rows, list) or not all(isinstance(r, list) for r in rows):
+                raise Fail(f"{where}: not a matrix")
+            return sp.Matrix([[P.parse(v, f"{where}[{i}][{j}]") for j, v in enumerate(r)]
+                              for i, r in enumerate(rows)])
+
+        self.mat = mat
+        if self.kind == "pch":
+            self.x = [P.symbol(str(s)) for s in raw["states"]]
+            self.H = P.parse(raw["H"], "H")
+            self.J = mat(raw["J"], "J")
+            self.R = mat(raw["R"], "R")
+            self.g = mat(raw["g"], "g")
+            self.Jd = mat(design["J_d"], "design.J_d") if "J_d" in design else self.J
+            self.Rd = mat(design["R_d"], "design.R_d") if "R_d" in design else self.R
+            self.coords = list(self.x)
+        elif self.kind == "mechanical":
+            mech = raw["mechanical"]
+            self.q = [P.symbol(str(s)) for s in mech["q"]]
+            n = len(self.q)
+            pn = mech.get("p") or [f"p{i + 1}" for i in range(n)]
+            self.p = [P.symbol(str(s)) for s in pn]
+            self.M = mat(mech["M"], "mechanical.M")
+            self.V = P.parse(mech["V"], "mechanical.V")
+            self.G = mat(mech["G"], "mechanical.G")
+            m = self.G.shape[1]
+            kv = design.get("Kv")
+            if kv is None:
+                self.Kv = sp.eye(m)          # the spec reader's default (build_model.cpp)
+            elif isinstance(kv, list):
+                self.Kv = mat(kv, "design.Kv")
+            else:
+                self.Kv = sp.Matrix([[P.parse(kv, "design.Kv")]])
+            self.coords = self.q + self.p
+        eq = design.get("equilibrium")
+        self.xstar = None
+        if isinstance(eq, dict):
+            base = self.x if self.kind == "pch" else getattr(self, "q", [])
+            xs = {}
+            for s in base:
+                if s.name not in eq:
+                    raise Fail(f"design.equilibrium: no value for {s.name}")
+                xs[s] = P.parse(eq[s.name], f"design.equilibrium.{s.name}")
+            if self.kind == "mechanical":
+                for s in self.p:
+                    xs[s] = sp.Integer(0)
+            self.xstar = xs
+
+
+def _mp(v):
+    if isinstance(v, (mpmath.mpf, mpmath.mpc)):
+        return v
+    return mpmath.mpmathify(v)
+
+
+class NumFn:
+    """A list (or matrix) of SymPy expressions evaluated with mpmath at CDPS digits."""
+
+    def __init__(self, exprs, syms):
+        self.syms = list(syms)
+        flat = list(exprs)
+        for e in flat:
+            if sp.sympify(e).atoms(AppliedUndef):
+                raise Fail(f"unexpected unknown function in {sp.sstr(e)[:120]}")
+        self.n = len(flat)
+        self.f = sp.lambdify(self.syms, flat, modules=["mpmath"]) if flat else None
+
+    def __call__(self, point):
+        if self.f is None:
+            return []
+        args = [point[s] for s in self.syms]
+        with mpmath.workdps(CDPS):
+            vals = self.f(*args)
+        out = []
+        for v in vals:
+            v = _mp(v)
+            if isinstance(v, mpmath.mpc):
+                if abs(v.imag) > mpmath.mpf(10) ** -20 * max(1, abs(v.real)):
+                    raise ValueError("complex value")
+                v = v.real
+            if not mpmath.isfinite(v) or abs(v) > mpmath.mpf(10) ** 25:
+                raise ValueError("non-finite")
+            out.append(v)
+        return out
+
+
+def free_syms(exprs):
+    out = set()
+    for e in exprs:
+        out |= sp.sympify(e).free_symbols
+    return out
+
+
+def mpmat(vals, rows, cols):
+    m = mpmath.matrix(rows, cols)
+    for i in range(rows):
+        for j in range(cols):
+            m[i, j] = vals[i * cols + j]
+    return m
+
+
+def left_null(A):
+    """Rows of a full-rank left annihilator of the numeric n x m matrix A (SVD)."""
+    n, m = A.rows, A.cols
+    U, S, V = mpmath.svd_r(A, full_matrices=True)
+    smax = max([abs(S[i]) for i in range(min(n, m))] + [mpmath.mpf(0)])
+    r = sum(1 for i in range(min(n, m)) if abs(S[i]) > mpmath.mpf(10) ** -20 * max(smax, 1))
+    return mpmath.matrix([[U[i, j] for i in range(n)] for j in range(r, n)]) if r < n \
+        else None, r
+
+
+def right_null(A, tol=mpmath.mpf(10) ** -20):
+    """Orthonormal basis (columns) of the kernel of the numeric k x n matrix A."""
+    k, n = A.rows, A.cols
+    if k == 0:
+        return mpmath.eye(n)
+    U, S, V = mpmath.svd_r(A, full_matrices=True)
+    smax = max([abs(S[i]) for i in range(min(k, n))] + [mpmath.mpf(0)])
+    r = sum(1 for i in range(min(k, n)) if abs(S[i]) > tol * max(smax, 1))
+    if r == n:
+        return None
+    return mpmath.matrix([[V[j, i] for j in range(r, n)] for i in range(n)])
+
+
+def lstsq(A, b):
+    """Minimum-norm least-squares solution of A x = b (numeric, SVD); (x, full column rank)."""
+    n, m = A.rows, A.cols
+    U, S, V = mpmath.svd_r(A, full_matrices=True)
+    smax = max([abs(S[i]) for i in range(min(n, m))] + [mpmath.mpf(0)])
+    x = mpmath.matrix(m, 1)
+    r = 0
+    for i in range(min(n, m)):
+        if abs(S[i]) > mpmath.mpf(10) ** -20 * max(smax, 1):
+            r += 1
+            c = sum(U[j, i] * b[j] for j in range(n)) / S[i]
+            for j in range(m):
+                x[j] += c * V[i, j]
+    return x, r == m
+
+
+def rel_close(a, b, tol):
+    return abs(a - b) <= tol * max(abs(a), abs(b), mpmath.mpf(10) ** -12)
+
+
+class ControllerCheck:
+    def __init__(self, rep, spec, result, rng):
+        self.rep = rep
+        self.spec = spec
+        self.result = result
+        self.rng = rng
+        self.cs = CtlSpec(spec)
+        self.P = spec.parser
+        self.phi = sp.Function("Phi")
+        self._grads = {}
+
+    # -- helpers
+    def parse(self, text, where, extra=None):
+        return self.P.parse(text, where, extra)
+
+    def jmat(self, rows, where):
+        if not isinstance(rows, list) or not all(isinstance(r, list) for r in rows):
+            raise Fail(f"{where}: missing or not a matrix")
+        return sp.Matrix([[self.parse(v, f"{where}[{i}][{j}]") for j, v in enumerate(r)]
+                          for i, r in enumerate(rows)])
+
+    def draw(self, syms, random_params=True):
+        pt = {}
+        for s in syms:
+            if not random_params and s in self.cs.values:
+                pt[s] = mpmath.mpmathify(self.cs.values[s])
+            elif self.cs.kind == "mechanical" and s in self.cs.p:
+                pt[s] = mpmath.mpf(self.rng.uniform(-2.0, 2.0))
+            else:
+                pt[s] = mpmath.mpf(self.rng.uniform(0.3, 2.0))
+        return pt
+
+    def identity(self, what, syms, residual_fn, claim=True, npoints=CPOINTS):
+        """residual_fn(point) -> (residual list, scale list) ; all must vanish relatively."""
+        return self.identities(syms, None, [(what, residual_fn)], claim, npoints)
+
+    def identities(self, syms, prep, checks, claim=True, npoints=CPOINTS):
+        """checks: [(what, fn)], fn(data) -> (residuals, scales), data = prep(point) (or the
+        point).  Every residual must vanish relative to its scale at npoints points, most
+        of them with random parameter values, every fourth at the spec's values."""
+        good = 0
+        alive = list(checks)
+        ok = True
+        for attempt in range(npoints * 6):
+            random_params = attempt % 4 != 3
+            pt = self.draw(syms, random_params)
+            try:
+                with mpmath.workdps(CDPS):
+                    data = prep(pt) if prep else pt
+                    outs = [fn(data) for _, fn in alive]
+            except (ValueError, ZeroDivisionError, TypeError, OverflowError,
+                    ArithmeticError):
+                continue
+            keep = []
+            for (what, fn), (res, scale) in zip(alive, outs):
+                sc = max([abs(v) for v in scale] + [mpmath.mpf(10) ** -12])
+                worst = max([abs(v) for v in res] + [mpmath.mpf(0)]) / sc
+                if worst > CTOL:
+                    ptxt = ", ".join(f"{k}={mpmath.nstr(v, 6)}" for k, v in pt.items())
+                    self.rep.fail(f"{what}: relative residual {mpmath.nstr(worst, 4)} at "
+                                  f"({ptxt})", claim=claim)
+                    ok = False
+                else:
+                    keep.append((what, fn))
+            alive = keep
+            good += 1
+            if good >= npoints or not alive:
+                return ok
+        for what, _ in alive:
+            self.rep.fail(f"{what}: only {good} evaluable points (poles everywhere?)")
+        return False
+
+    def xstar_point(self):
+        """x* (and p = 0) at the parameter values, mpmath numbers."""
+        cs = self.cs
+        vals = {s: mpmath.mpmathify(v) for s, v in cs.values.items()}
+        pt = dict(vals)
+        for s, e in cs.xstar.items():
+            fs = e.free_symbols - set(vals)
+            if fs:
+                raise Fail(f"equilibrium {s} = {e} needs values for {sorted(map(str, fs))}")
+            pt[s] = NumFn([e], sorted(e.free_symbols, key=str))(pt)[0]
+        return pt
+
+    def chosen_phi(self, eqj, k):
+        text = eqj.get("Phi")
+        if not isinstance(text, str) or text.startswith("free"):
+            return None
+        xis = [sym(f"xi{i + 1}") for i in range(k)]
+        body = self.parse(text, "equilibrium.Phi", {f"xi{i + 1}": xis[i] for i in range(k)})
+        return sp.Lambda(tuple(xis), body) if k else body
+
+    def phi_apps(self, expr):
+        return [f for f in expr.atoms(AppliedUndef) if f.func.__name__ == "Phi"]
+
+    def grad(self, f, coords):
+        key = (f, tuple(coords))
+        if key not in self._grads:
+            self._grads[key] = [sp.diff(f, c) for c in coords]
+        return self._grads[key]
+
+    def hessian_num(self, f, coords, pt):
+        n = len(coords)
+        gr = self.grad(f, coords)
+        idx = [(i, j) for i in range(n) for j in range(i, n)]
+        hs = [sp.diff(gr[i], coords[j]) for i, j in idx]
+        syms = sorted(free_syms(hs) | set(coords), key=str)
+        vals = NumFn(hs, syms)(pt)
+        m = mpmath.matrix(n, n)
+        for (i, j), v in zip(idx, vals):
+            m[i, j] = m[j, i] = v
+        return m
+
+    # -- the checks
+    def run(self):
+        res = self.result
+        eqj = res.get("equilibrium")
+        if not isinstance(eqj, dict):
+            self.rep.note("no `equilibrium` in the result: controller checks skipped")
+            return "none (no `equilibrium` in the result)"
+        if self.cs.kind == "pde":
+            return "pde kind"
+        if eqj.get("assignable") is True:
+            return self.assignable(eqj)
+        return self.not_assignable(eqj)
+
+    def assignable(self, eqj):
+        rep, cs = self.rep, self.cs
+        ctl = self.result.get("controller") or {}
+        if not ctl.get("u") or not isinstance(self.result.get("H_d"), str):
+            rep.fail("equilibrium.assignable is true but there is no controller.u / H_d",
+                     claim=True)
+            return "assignable, incomplete"
+        if cs.xstar is None:
+            rep.fail("equilibrium.assignable is true but the spec gives no equilibrium",
+                     claim=True)
+            return "assignable without x*"
+        for key in ("grad_zero", "hessian_positive"):
+            if eqj.get(key) is not True:
+                rep.fail(f"equilibrium.assignable is true but {key} = {eqj.get(key)!r}",
+                         claim=True)
+        Hd = self.parse(self.result["H_d"], "H_d")
+        if self.phi_apps(Hd) or Hd.atoms(AppliedUndef):
+            rep.fail("H_d still contains an unknown function / Phi", claim=True)
+            return "assignable, H_d with Phi"
+        u = [self.parse(s, f"controller.u[{i}]") for i, s in enumerate(ctl["u"])]
+        ok = True
+        if cs.kind == "pch":
+            ok &= self.pch_closed_loop(Hd, u)
+        else:
+            ok &= self.mech_closed_loop(Hd, u)
+        ok &= self.general_consistency(Hd, eqj)
+        ok &= self.x_consistency(eqj)
+        ok &= self.grad_zero(Hd)
+        ok &= self.hessian(Hd, eqj)
+        return "assignable: " + ("all controller checks passed" if ok else "FAILED")
+
+    # PCH: (J - R) grad H + g u == (J_d - R_d) grad H_d and the matching PDEs
+    def pch_closed_loop(self, Hd, u):
+        cs = self.cs
+        x = cs.x
+        n, m = cs.g.shape
+        if len(u) != m:
+            self.rep.fail(f"controller.u has {len(u)} components for {m} inputs", claim=True)
+            return False
+        gH = [sp.diff(cs.H, xi) for xi in x]
+        gHd = self.grad(Hd, cs.coords)
+        JR = list(cs.J - cs.R)
+        JRd = list(cs.Jd - cs.Rd)
+        exprs = JR + JRd + list(cs.g) + gH + gHd + u
+        syms = sorted(free_syms(exprs) | set(x) | set(cs.params), key=str)
+        fn = NumFn(exprs, syms)
+        cut = np_cut([n * n, n * n, n * m, n, n, m])
+
+        def parts(pt):
+            v = fn(pt)
+            a, b, g, h, hd, uu = [v[s] for s in cut]
+            A, B, Gm = mpmat(a, n, n), mpmat(b, n, n), mpmat(g, n, m)
+            return A, B, Gm, mpmath.matrix(h), mpmath.matrix(hd), mpmath.matrix(uu)
+
+        def closed(d):
+            A, B, Gm, h, hd, uu = d
+            lhs = A * h + Gm * uu
+            rhs = B * hd
+            return [lhs[i] - rhs[i] for i in range(n)], \
+                [e for i in range(n) for e in (lhs[i], rhs[i], (A * h)[i])]
+
+        def matching(d):
+            A, B, Gm, h, hd, uu = d
+            gp, r = left_null(Gm)
+            if r < m:
+                raise ValueError("g rank-deficient here")
+            if gp is None:
+                return [], []
+            lhs = gp * (B * (hd - h))
+            rhs = gp * ((A - B) * h)
+            return [lhs[i] - rhs[i] for i in range(lhs.rows)], \
+                [e for i in range(lhs.rows) for e in (lhs[i], rhs[i])] + list(hd)
+
+        ok = self.identities(syms, parts, [
+            ("closed loop (J - R) grad H + g u != (J_d - R_d) grad H_d (controller.u / H_d "
+             "wrong)", closed),
+            ("H_d - H does not solve the matching PDEs g_perp (J_d - R_d) grad H_a = "
+             "g_perp ((J - R) - (J_d - R_d)) grad H", matching)])
+        if ok:
+            self.rep.note(f"closed loop == (J_d - R_d) grad H_d and the matching PDEs hold "
+                          f"at {CPOINTS} random points (random parameters)")
+        return ok
+
+    def md_matrix(self):
+        cs = self.cs
+        n = len(cs.q)
+        Md = self.jmat(self.result.get("M_d"), "M_d")
+        J2 = self.jmat(self.result.get("J_2"), "J_2")
+        if Md.shape != (n, n) or J2.shape != (n, n):
+            raise Fail(f"M_d / J_2 are not {n} x {n}")
+        if Md.atoms(AppliedUndef):
+            raise Fail("M_d still contains an unknown function")
+        return Md, J2
+
+    # Mechanical: eq. (2a) of the paper
+    def mech_closed_loop(self, Hd, u):
+        cs, rep = self.cs, self.rep
+        q, p = cs.q, cs.p
+        n, m = cs.G.shape
+        if len(u) != m:
+            rep.fail(f"controller.u has {len(u)} components for {m} inputs", claim=True)
+            return False
+        try:
+            Md, J2 = self.md_matrix()
+        except Fail as exc:
+            rep.fail(str(exc), claim=True)
+            return False
+        ok = self.md_design(Md)
+        Vd = Hd.xreplace({s: 0 for s in p})
+        dM = [e for qi in q for e in sp.diff(cs.M, qi)]
+        gV = [sp.diff(cs.V, qi) for qi in q]
+        gall = self.grad(Hd, cs.coords)
+        gqHd, gpHd = gall[:n], gall[n:]
+        gVd = [sp.diff(Vd, qi) for qi in q]
+        exprs = list(cs.M) + dM + gV + list(cs.G) + list(cs.Kv) + list(Md) + list(J2) + \
+            gqHd + gpHd + u + [Hd, Vd] + gVd
+        syms = sorted(free_syms(exprs) | set(q) | set(p) | set(cs.params), key=str)
+        fn = NumFn(exprs, syms)
+        cut = np_cut([n * n, n * n * n, n, n * m, m * m, n * n, n * n, n, n, m, 1, 1, n])
+
+        def parts(pt):
+            v = fn(pt)
+            s = [v[c] for c in cut]
+            M = mpmat(s[0], n, n)
+            dMs = [mpmat(s[1][k * n * n:(k + 1) * n * n], n, n) for k in range(n)]
+            d = dict(M=M, dM=dMs, gV=mpmath.matrix(s[2]), G=mpmat(s[3], n, m),
+                     Kv=mpmat(s[4], m, m), Md=mpmat(s[5], n, n), J2=mpmat(s[6], n, n),
+                     gq=mpmath.matrix(s[7]), gp=mpmath.matrix(s[8]), u=mpmath.matrix(s[9]),
+                     Hd=s[10][0], Vd=s[11][0], gVd=mpmath.matrix(s[12]))
+            d["pv"] = mpmath.matrix([pt[s_] for s_ in p])
+            d["Minv"] = M ** -1
+            return d
+
+        def qdot(d):
+            lhs = d["Minv"] * d["pv"]
+            rhs = d["Minv"] * d["Md"] * d["gp"]
+            return [lhs[i] - rhs[i] for i in range(n)], list(lhs) + list(rhs)
+
+        def pdot(d):
+            Minv, pv = d["Minv"], d["pv"]
+            w = Minv * pv
+            # grad_q of p' M^-1 p / 2 = -1/2 p' M^-1 (dM/dq_i) M^-1 p
+            gqH = mpmath.matrix([-(w.T * d["dM"][i] * w)[0] / 2 + d["gV"][i]
+                                 for i in range(n)])
+            Gu = d["G"] * d["u"]
+            lhs = -gqH + Gu
+            damp = d["J2"] - d["G"] * d["Kv"] * d["G"].T
+            rhs = -(d["Md"] * Minv) * d["gq"] + damp * d["gp"]
+            return [lhs[i] - rhs[i] for i in range(n)], \
+                list(lhs) + list(rhs) + list(gqH) + list(Gu)
+
+        def energy(d):
+            ke = (d["pv"].T * (d["Md"] ** -1) * d["pv"])[0] / 2
+            return [d["Hd"] - ke - d["Vd"]], [d["Hd"], ke, d["Vd"]]
+
+        def skew(d):
+            J2, Md = d["J2"], d["Md"]
+            return [J2[i, j] + J2[j, i] for i in range(n) for j in range(n)] + \
+                [Md[i, j] - Md[j, i] for i in range(n) for j in range(n)], \
+                [J2[i, j] for i in range(n) for j in range(n)] + \
+                [Md[i, j] for i in range(n) for j in range(n)]
+
+        def pe_pde(d):
+            gp_, r = left_null(d["G"])
+            if r < m:
+                raise ValueError("G rank-deficient here")
+            if gp_ is None:
+                return [], []
+            vec = d["gV"] - d["Md"] * d["Minv"] * d["gVd"]
+            lhs = gp_ * vec
+            return [lhs[i] for i in range(lhs.rows)], list(d["gV"]) + \
+                list(d["Md"] * d["Minv"] * d["gVd"])
+
+        ok &= self.identities(syms, parts, [
+            ("J_2 is not skew-symmetric or M_d not symmetric", skew),
+            ("q' = M^-1 p differs from M^-1 M_d grad_p H_d (grad_p H_d != M_d^-1 p)", qdot),
+            ("H_d != p' M_d^-1 p / 2 + V_d with V_d = H_d(p = 0)", energy),
+            ("closed loop p' = -grad_q H + G u differs from -M_d M^-1 grad_q H_d + "
+             "(J_2 - G K_v G') grad_p H_d (controller.u / H_d wrong)", pdot),
+            ("V_d = H_d(p = 0) does not solve the potential-energy PDE G_perp (grad V - "
+             "M_d M^-1 grad V_d) = 0", pe_pde)])
+        if ok:
+            rep.note(f"closed loop == eq. (2a) target with K_v = {sp.sstr(cs.Kv.tolist())}, "
+                     f"H_d = p'M_d^-1 p/2 + V_d and the PE-PDE hold at {CPOINTS} random "
+                     f"points (random parameters)")
+        return ok
+
+    def md_design(self, Md):
+        """The JSON M_d agrees with the spec's design (entries without unknowns)."""
+        cs = self.cs
+        n = len(cs.q)
+        d = cs.design
+        if "M_d" in d:
+            tmpl, what = cs.mat(d["M_d"], "design.M_d"), "M_d"
+            ours = Md
+        elif "Md_Minv" in d:
+            tmpl, what = cs.mat(d["Md_Minv"], "design.Md_Minv"), "Md_Minv"
+            ours = Md * cs.M.inv()
+        else:
+            tmpl, what, ours = cs.M, "M_d = M (no design.M_d)", Md
+        pairs = [(ours[i, j], tmpl[i, j]) for i in range(n) for j in range(n)
+                 if not tmpl[i, j].atoms(AppliedUndef)]
+        if not pairs:
+            return True
+        exprs = [a for a, _ in pairs] + [b for _, b in pairs]
+        syms = sorted(free_syms(exprs) | set(cs.q) | set(cs.params), key=str)
+        fn = NumFn(exprs, syms)
+        k = len(pairs)
+
+        def diff(pt):
+            v = fn(pt)
+            return [v[i] - v[k + i] for i in range(k)], v
+        return self.identity(f"JSON M_d does not match the spec's design ({what})", syms, diff,
+                             npoints=10)
+
+    def general_consistency(self, Hd, eqj):
+        """H_d == H_d_general with Phi := the chosen Phi; for mechanical also V_d."""
+        ctl = self.result.get("controller") or {}
+        ok = True
+        cands = [("controller.H_d_general", ctl.get("H_d_general"), Hd)]
+        if self.cs.kind == "mechanical" and isinstance(self.result.get("V_d"), str):
+            cands.append(("V_d", self.result.get("V_d"),
+                          Hd.xreplace({s: 0 for s in self.cs.p})))
+        for what, text, target in cands:
+            if not isinstance(text, str):
+                continue
+            g = self.parse(text, what, {"Phi": self.phi})
+            apps = self.phi_apps(g)
+            k = len(apps[0].args) if apps else 0
+            lam = self.chosen_phi(eqj, k)
+            if apps and lam is None:
+                self.rep.note(f"{what}: no chosen Phi given; consistency with H_d skipped")
+                continue
+            if apps:
+                g = g.replace(self.phi, lam) if k else g.xreplace({a: lam for a in apps})
+            exprs = [g, target]
+            syms = sorted(free_syms(exprs) | set(self.cs.coords) | set(self.cs.params),
+                          key=str)
+            fn = NumFn(exprs, syms)
+
+            def diff(pt, fn=fn):
+                v = fn(pt)
+                return [v[0] - v[1]], v
+            ok &= self.identity(f"{what} with Phi := equilibrium.Phi differs from H_d"
+                                f"{'(p = 0)' if what == 'V_d' else ''}", syms, diff,
+                                npoints=10)
+        return ok
+
+    def x_consistency(self, eqj):
+        xj = eqj.get("x")
+        if not isinstance(xj, dict):
+            return True
+        ok = True
+        for s, e in self.cs.xstar.items():
+            if s.name not in xj:
+                self.rep.fail(f"equilibrium.x lacks {s.name}")
+                ok = False
+                continue
+            theirs = self.parse(xj[s.name], f"equilibrium.x.{s.name}")
+            syms = sorted(free_syms([e, theirs]) | set(self.cs.params), key=str)
+            fn = NumFn([e, theirs], syms)
+
+            def diff(pt, fn=fn):
+                v = fn(pt)
+                return [v[0] - v[1]], v + [mpmath.mpf(1)]
+            ok &= self.identity(f"equilibrium.x.{s.name} = {xj[s.name]} is not the spec's "
+                                f"{sp.sstr(e)}", syms, diff, npoints=5)
+        return ok
+
+    def grad_zero(self, Hd):
+        cs, rep = self.cs, self.rep
+        grads = self.grad(Hd, cs.coords)
+        sub = [gr.xreplace(cs.xstar) for gr in grads]
+        how = None
+        if sum(sp.count_ops(e) for e in sub) < 600:
+            try:
+                if all(sp.simplify(e) == 0 for e in sub):
+                    how = "symbolic"
+            except Exception:  # noqa: BLE001
+                how = None
+        try:
+            pt = self.xstar_point()
+        except Fail as exc:
+            if how:
+                rep.note(f"grad H_d(x*) = 0 ({how}); numeric check skipped: {exc}")
+                return True
+            rep.fail(f"grad H_d(x*) = 0 not confirmed symbolically and {exc}")
+            return False
+        syms = sorted(free_syms(grads) | set(cs.coords), key=str)
+        with mpmath.workdps(CDPS):
+            vals = NumFn(grads, syms)(pt)
+            # scale: the size of the terms of each component (sum of |terms|)
+            terms = [t for gr in grads for t in sp.Add.make_args(gr)]
+            tv = NumFn(terms, sorted(free_syms(terms) | set(cs.coords), key=str))(pt)
+            scale = max([abs(v) for v in tv] + [mpmath.mpf(1)])
+        worst = max(abs(v) for v in vals) if vals else 0
+        if worst > mpmath.mpf(10) ** -9 * scale:
+            rep.fail(f"grad H_d(x*) != 0 at the parameter values: "
+                     f"{[mpmath.nstr(v, 6) for v in vals]}", claim=True)
+            return False
+        rep.note(f"grad H_d(x*) = 0 ({how or 'numeric'}; at the parameter values "
+                 f"|grad| = {mpmath.nstr(worst, 3)})")
+        return True
+
+    def hessian(self, Hd, eqj):
+        cs, rep = self.cs, self.rep
+        try:
+            pt = self.xstar_point()
+        except Fail as exc:
+            rep.note(f"Hessian check skipped: {exc}")
+            return True
+        with mpmath.workdps(CDPS):
+            Hm = self.hessian_num(Hd, cs.coords, pt)
+            Hm = (Hm + Hm.T) / 2
+            ev = sorted(mpmath.eigsy(Hm, eigvals_only=True))
+        if ev[0] <= 0:
+            rep.fail(f"Hessian of H_d at x* is not positive definite: eigenvalues "
+                     f"{[mpmath.nstr(v, 6) for v in ev]}", claim=True)
+            return False
+        theirs = eqj.get("hessian_eigenvalues")
+        if not isinstance(theirs, list) or len(theirs) != len(ev):
+            rep.fail(f"hessian_eigenvalues {theirs!r}: expected {len(ev)} numbers")
+            return False
+        try:
+            th = sorted(mpmath.mpf(float(t)) for t in theirs)
+        except (TypeError, ValueError):
+            rep.fail(f"hessian_eigenvalues {theirs!r} are not numbers")
+            return False
+        for a, b in zip(ev, th):
+            if not rel_close(a, b, mpmath.mpf(10) ** -6):
+                rep.fail(f"hessian_eigenvalues {theirs} differ from the independent ones "
+                         f"{[mpmath.nstr(v, 10) for v in ev]}", claim=True)
+                return False
+        rep.note(f"Hessian of H_d at x* positive definite, eigenvalues "
+                 f"{[mpmath.nstr(v, 6) for v in ev]} agree with the JSON")
+        return True
+
+    # -- not assignable: confirm that no Phi can make x* a strict minimum
+    def not_assignable(self, eqj):
+        rep, cs = self.rep, self.cs
+        reason = eqj.get("reason")
+        if not isinstance(reason, str) or not reason.strip():
+            rep.fail("equilibrium.assignable is false without a `reason`")
+        if cs.xstar is None:
+            rep.note("not assignable: no equilibrium in the spec (nothing to confirm)")
+            return "not assignable (no x*)"
+        ctl = self.result.get("controller") or {}
+        if cs.kind == "pch":
+            text, what = ctl.get("H_d_general"), "controller.H_d_general"
+        else:
+            text, what = self.result.get("V_d"), "V_d"
+        if not isinstance(text, str):
+            rep.note(f"not assignable: the JSON has no {what}; claim not re-checked")
+            return "not assignable (no data, skipped)"
+        g = self.parse(text, what, {"Phi": self.phi})
+        apps = self.phi_apps(g)
+        if len(apps) > 1:
+            rep.note(f"{what}: several Phi applications; claim not re-checked")
+            return "not assignable (skipped)"
+        if apps:
+            invs = list(apps[0].args)
+        else:
+            invs = []
+            for s in self.result.get("solutions") or []:
+                if s.get("status") == "solved" and s.get("invariants"):
+                    rep.note(f"{what} has no Phi but the solution lists invariants")
+        H0 = g.xreplace({a: 0 for a in apps})
+        if H0.atoms(AppliedUndef):
+            rep.note(f"{what} contains unknown functions; claim not re-checked")
+            return "not assignable (skipped)"
+        coords = cs.x if cs.kind == "pch" else cs.q
+        try:
+            pt = self.xstar_point()
+        except Fail as exc:
+            rep.note(f"not assignable claim not re-checked: {exc}")
+            return "not assignable (skipped)"
+        n, k = len(coords), len(invs)
+        with mpmath.workdps(CDPS):
+            gr = [sp.diff(H0, c) for c in coords]
+            jac = [sp.diff(xi, c) for xi in invs for c in coords]
+            syms = sorted(free_syms(gr + jac) | set(coords), key=str)
+            vals = NumFn(gr + jac, syms)(pt)
+            g0 = mpmath.matrix(vals[:n])
+            Jx = mpmat(vals[n:], k, n) if k else None
+            full_rank = True
+            if k:
+                # least squares Jx' a = -g0 (SVD pseudo-inverse; Jx may be rank-deficient)
+                a, full_rank = lstsq(Jx.T, -g0)
+                r = g0 + Jx.T * a
+            else:
+                a = []
+                r = g0
+            gscale = max([abs(v) for v in g0] + [mpmath.mpf(1)])
+            rn = max([abs(v) for v in r] + [mpmath.mpf(0)])
+            if rn > mpmath.mpf(10) ** -9 * gscale:
+                rep.note(f"not assignable CONFIRMED: grad H_d(x*) = grad H_d0 + Jxi' grad Phi "
+                         f"cannot vanish (least-squares residual {mpmath.nstr(rn, 4)})")
+                return "not assignable: confirmed (gradient)"
+            # compare a with the JSON's a
+            aj = eqj.get("a")
+            if isinstance(aj, list) and len(aj) == k and full_rank:
+                try:
+                    ae = [self.parse(t, f"equilibrium.a[{i}]") for i, t in enumerate(aj)]
+                    av = NumFn(ae, sorted(free_syms(ae) | set(coords), key=str))(pt)
+                    if not all(rel_close(x_, y_, mpmath.mpf(10) ** -9)
+                               or abs(x_ - y_) < mpmath.mpf(10) ** -12 for x_, y_ in zip(av, a)):
+                        rep.fail(f"equilibrium.a = {aj} but grad Phi(xi*) must be "
+                                 f"{[mpmath.nstr(v, 8) for v in a]}")
+                except (Fail, ValueError, ZeroDivisionError) as exc:
+                    rep.note(f"equilibrium.a not compared: {exc}")
+            E = H0 + sum(a[i] * invs[i] for i in range(k))
+            Hm = self.hessian_num(E, coords, pt)
+            Hm = (Hm + Hm.T) / 2
+            Z = right_null(Jx) if k else mpmath.eye(n)
+            if Z is None:
+                rep.note("not assignable claimed, but the invariants' Jacobian has full rank "
+                         "at x*: every direction can be shaped")
+                restricted = []
+            else:
+                Hr = Z.T * Hm * Z
+                Hr = (Hr + Hr.T) / 2
+                restricted = sorted(mpmath.eigsy(Hr, eigvals_only=True))
+            md_pd = True
+            if cs.kind == "mechanical":
+                try:
+                    Md, _ = self.md_matrix()
+                    syms_m = sorted(free_syms(list(Md)) | set(coords), key=str)
+                    Mv = mpmat(NumFn(list(Md), syms_m)(pt), n, n)
+                    md_ev = mpmath.eigsy((Mv + Mv.T) / 2, eigvals_only=True)
+                    md_pd = min(md_ev) > 0
+                except (Fail, ValueError, ZeroDivisionError) as exc:
+                    rep.note(f"M_d(q*) not evaluated: {exc}")
+            mine = [mpmath.nstr(v, 8) for v in restricted]
+            if restricted and restricted[0] <= mpmath.mpf(10) ** -9:
+                rep.note(f"not assignable CONFIRMED: restricted Hessian eigenvalues {mine} "
+                         f"(smallest <= 1e-9)")
+                self.compare_restricted(eqj, restricted)
+                return "not assignable: confirmed (restricted Hessian)"
+            if not md_pd:
+                rep.note("not assignable CONFIRMED: M_d(q*) is not positive definite")
+                return "not assignable: confirmed (M_d)"
+            # a counterexample: Phi = a.(xi - xi*) + kappa |xi - xi*|^2 / 2
+            xis = [sp.Float(mpmath.nstr(v, CDPS), CDPS) for v in
+                   NumFn(invs, sorted(free_syms(invs) | set(coords), key=str))(pt)] if k else []
+            for kappa in [1, 10, 100, 10 ** 3, 10 ** 4, 10 ** 6, 10 ** 8]:
+                Hk = E + sum(sp.Rational(kappa, 2) * (invs[i] - xis[i]) ** 2 for i in range(k))
+                Hh = self.hessian_num(Hk, coords, pt)
+                if min(mpmath.eigsy((Hh + Hh.T) / 2, eigvals_only=True)) > 0:
+                    rep.fail(f"equilibrium.assignable is false, but Phi = a.(xi - xi*) + "
+                             f"{kappa}/2 |xi - xi*|^2 with a = {[mpmath.nstr(v, 8) for v in a]}"
+                             f" makes x* a strict minimum (restricted Hessian eigenvalues "
+                             f"{mine} > 0)", claim=True)
+                    return "not assignable: REFUTED"
+            rep.fail(f"equilibrium.assignable is false but the restricted Hessian eigenvalues "
+                     f"{mine} are positive (no counterexample Phi found up to kappa 1e8)",
+                     claim=True)
+            return "not assignable: REFUTED (restricted Hessian positive)"
+
+    def compare_restricted(self, eqj, restricted):
+        theirs = eqj.get("restricted_eigenvalues")
+        if not isinstance(theirs, list):
+            return
+        try:
+            th = sorted(mpmath.mpf(float(t)) for t in theirs)
+        except (TypeError, ValueError):
+            self.rep.fail(f"restricted_eigenvalues {theirs!r} are not numbers")
+            return
+        if len(th) != len(restricted):
+            self.rep.fail(f"restricted_eigenvalues has {len(th)} values, the kernel of the "
+                          f"invariants' Jacobian at x* has dimension {len(restricted)}")
+            return
+        # the restricted Hessian depends on the kernel basis; its inertia does not
+        tiny = mpmath.mpf(10) ** -9
+
+        def sign(v):
+            return 0 if abs(v) <= tiny else (1 if v > 0 else -1)
+        if [sign(v) for v in th] != [sign(v) for v in restricted]:
+            self.rep.fail(f"restricted_eigenvalues {theirs} have a different inertia from "
+                          f"the independent {[mpmath.nstr(v, 8) for v in restricted]}",
+                          claim=True)
+        elif not all(rel_close(a, b, mpmath.mpf(10) ** -6) or (sign(a) == 0 == sign(b))
+                     for a, b in zip(th, restricted)):
+            self.rep.note(f"restricted_eigenvalues {theirs} vs independent (orthonormal "
+                          f"kernel basis) {[mpmath.nstr(v, 8) for v in restricted]}: same "
+                          f"inertia, different basis")
+
+
+def np_cut(sizes):
+    out, start = [], 0
+    for s in sizes:
+        out.append(slice(start, start + s))
+        start += s
+    return out
+
+
+def check_controller(rep, spec, result, seed):
+    rng = random.Random(seed + 7)
+    try:
+        return ControllerCheck(rep, spec, result, rng).run()
+    except Fail as exc:
+        claim = (result.get("equilibrium") or {}).get("assignable") is True
+        rep.fail(f"controller: {exc}", claim=claim)
+    except (KeyError, TypeError) as exc:
+        rep.fail(f"controller check: malformed spec/result ({type(exc).__name__}: {exc})")
+    return "controller check failed"
+
+
 def check_result(path, result, rc, npoints, seed, verbose):
     name = os.path.splitext(os.path.basename(path))[0]
     rep = Report(name, verbose)
@@ -704,15 +1530,24 @@ def check_result(path, result, rc, npoints, seed, verbose):
         ei = spec.expect.get("invariants")
         if ei is not None and ei != summary["n_inv"]:
             rep.fail(f"expect.invariants {ei} but got {summary['n_inv']}")
+    if result.get("kind") in ("pch", "mechanical") or "equilibrium" in result:
+        summary["controller"] = check_controller(rep, spec, result, seed)
     return rep, summary
 
 
 def run_tool(binary, path, timeout):
-    try:
-        proc = subprocess.run([binary, "solve", path, "--format", "json"],
-                              capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return None, None, f"timed out after {timeout}s"
+    import time
+    for attempt in range(20):
+        try:
+            proc = subprocess.run([binary, "solve", path, "--format", "json"],
+                                  capture_output=True, text=True, timeout=timeout)
+            break
+        except subprocess.TimeoutExpired:
+            return None, None, f"timed out after {timeout}s"
+        except OSError as exc:      # the binary is being rebuilt: wait a moment
+            if attempt == 19:
+                return None, None, f"cannot run {binary}: {exc}"
+            time.sleep(3)
     try:
         return json.loads(proc.stdout), proc.returncode, None
     except json.JSONDecodeError:
@@ -728,6 +1563,8 @@ def print_report(path, rep, summary):
     print(f"{'OK  ' if ok else 'FAIL'} {rep.name:32s} status={s.get('status')!s:12s} "
           f"invariants={s.get('n_inv', 0)} (independent count {s.get('indep_expected')}) "
           f"particular={'yes' if s.get('particular') else 'no'} timing_ms={tm}")
+    if s.get("controller"):
+        print(f"    controller: {s.get('controller')}")
     for w in rep.wrong_claims:
         print(f"    WRONG CLAIM: {w}")
     for f in rep.fails:
@@ -776,6 +1613,149 @@ pde:
     - coefficients: [0, 1]
       rhs: "0"
 """
+
+
+SELF_PCH_SPEC = """name: selftest_pch
+parameters: {r: 0.5, c: 1.0}
+states: [x1, x2]
+H: "x1^2/2 + x2^2/2"
+J: [[0, 1], [-1, 0]]
+R: [[0, 0], [0, r]]
+g: [[0], [1]]
+design:
+  J_d: [[0, 1], [-1, 0]]
+  R_d: [[0, 0], [0, r]]
+  equilibrium: {x1: c, x2: 0}
+"""
+
+# H_d = H + Phi(x1) with Phi(xi) = -c xi + (xi - c)^2/2: minimum at (c, 0), Hessian diag(2, 1);
+# (J - R) grad H + g u = (J_d - R_d) grad H_d gives u = 2 c - x1.
+SELF_PCH_GOOD = {
+    "kind": "pch", "name": "selftest_pch", "status": "solved", "timing_ms": 1.0,
+    "pdes": [{"unknown": "H_a", "variables": ["x1", "x2"], "coefficients": ["0", "1"],
+              "rhs": "0"}],
+    "pfaffian": [],
+    "solutions": [{"unknown": "H_a", "status": "solved", "variables": ["x1", "x2"],
+                   "implicit": False, "closure_rank": 1, "expected_invariants": 1,
+                   "invariants": ["x1"], "particular": "0", "general": "Phi(x1)",
+                   "verified": True, "verified_by": "symbolic"}],
+    "H_d": "x1^2/2 + x2^2/2 - c*x1 + (x1 - c)^2/2",
+    "controller": {"u": ["2*c - x1"], "closed_loop_verified": True,
+                   "Phi": "-c*xi1 + (xi1 - c)^2/2",
+                   "H_d_general": "x1^2/2 + x2^2/2 + Phi(x1)"},
+    "equilibrium": {"assignable": True, "x": {"x1": "c", "x2": "0"},
+                    "Phi": "-c*xi1 + (xi1 - c)^2/2", "a": ["-c"], "grad_zero": True,
+                    "hessian_positive": True, "hessian_eigenvalues": [1.0, 2.0]}}
+
+# The same model with H = x1^2/2 - x2^2/2: Phi(x1) cannot shape x2, restricted Hessian -1.
+SELF_PCH_SADDLE_SPEC = SELF_PCH_SPEC.replace("selftest_pch", "selftest_pch_saddle") \
+    .replace('H: "x1^2/2 + x2^2/2"', 'H: "x1^2/2 - x2^2/2"')
+SELF_PCH_SADDLE = {
+    **{k: v for k, v in SELF_PCH_GOOD.items() if k not in ("H_d", "controller",
+                                                           "equilibrium")},
+    "name": "selftest_pch_saddle",
+    "controller": {"closed_loop_verified": True, "Phi": "free: any smooth function",
+                   "H_d_general": "x1^2/2 - x2^2/2 + Phi(x1)"},
+    "equilibrium": {"assignable": False, "x": {"x1": "c", "x2": "0"}, "a": ["-c"],
+                    "reason": "restricted Hessian has the negative eigenvalue -1",
+                    "restricted_eigenvalues": [-1.0], "restricted_hessian": [[-1.0]]}}
+
+SELF_MECH_SPEC = """name: selftest_mech
+parameters: {c: 0.5}
+mechanical:
+  q: [q1, q2]
+  M: [[2, 0], [0, 1]]
+  V: "q1^2/2"
+  G: [[0], [1]]
+design:
+  Kv: 2
+  equilibrium: {q1: 0, q2: c}
+"""
+
+# M_d = M, V_d = q1^2/2 + Phi(q2), Phi(xi) = (xi - c)^2/2; with K_v = 2, J_2 = 0:
+# p' = -grad_q H + G u = -grad_q H_d - G K_v G' M^-1 p gives u = c - q2 - 2 p2.
+SELF_MECH_GOOD = {
+    "kind": "mechanical", "name": "selftest_mech", "status": "solved", "timing_ms": 1.0,
+    "pdes": [{"unknown": "V_d", "variables": ["q1", "q2"], "coefficients": ["1", "0"],
+              "rhs": "q1"}],
+    "pfaffian": [],
+    "solutions": [{"unknown": "V_d", "status": "solved", "variables": ["q1", "q2"],
+                   "implicit": False, "closure_rank": 1, "expected_invariants": 1,
+                   "invariants": ["q2"], "particular": "q1^2/2",
+                   "general": "Phi(q2) + q1^2/2", "verified": True,
+                   "verified_by": "symbolic"}],
+    "M_d": [["2", "0"], ["0", "1"]], "J_2": [["0", "0"], ["0", "0"]],
+    "V_d": "Phi(q2) + q1^2/2",
+    "H_d": "p1^2/4 + p2^2/2 + q1^2/2 + (q2 - c)^2/2",
+    "controller": {"u": ["c - q2 - 2*p2"], "closed_loop_verified": True,
+                   "Phi": "(xi1 - c)^2/2",
+                   "H_d_general": "p1^2/4 + p2^2/2 + q1^2/2 + Phi(q2)"},
+    "equilibrium": {"assignable": True,
+                    "x": {"q1": "0", "q2": "c", "p1": "0", "p2": "0"},
+                    "Phi": "(xi1 - c)^2/2", "a": ["0"], "grad_zero": True,
+                    "hessian_positive": True, "hessian_eigenvalues": [0.5, 1.0, 1.0, 1.0]}}
+
+
+def controller_cases():
+    import copy
+    cases = [("controller: correct PCH controller", SELF_PCH_SPEC,
+              copy.deepcopy(SELF_PCH_GOOD), True)]
+
+    def doctored(base, spec_text, label, edit):
+        """A copy of base with edit {"a__b": value} applied (d["a"]["b"] = value): rejected."""
+        d = copy.deepcopy(base)
+        for path, val in edit.items():
+            obj = d
+            keys = path.split("__")
+            for k in keys[:-1]:
+                obj = obj[k]
+            obj[keys[-1]] = val
+        cases.append((f"controller: {label}", spec_text, d, False))
+
+    def pch(label, **edit):
+        doctored(SELF_PCH_GOOD, SELF_PCH_SPEC, label, edit)
+    pch("PCH u with its sign flipped", controller__u=["x1 - 2*c"])
+    pch("PCH H_d scaled by 2", H_d="2*(x1^2/2 + x2^2/2 - c*x1 + (x1 - c)^2/2)")
+    # consistent closed loop and H_d_general, but x* is not a critical point of H_d
+    pch("PCH Phi without the linear term (grad H_d(x*) != 0)",
+        H_d="x1^2/2 + x2^2/2 + (x1 - c)^2/2", controller__u=["c - x1"],
+        controller__Phi="(xi1 - c)^2/2", equilibrium__Phi="(xi1 - c)^2/2")
+    pch("PCH hessian_eigenvalues off", equilibrium__hessian_eigenvalues=[1.0, 2.5])
+    pch("PCH H_d_general inconsistent with H_d",
+        controller__H_d_general="x1^2/2 + x2^2/2 + Phi(x1) + x2^2")
+    d = copy.deepcopy(SELF_PCH_GOOD)
+    d["equilibrium"] = {"assignable": False, "x": {"x1": "c", "x2": "0"}, "a": ["-c"],
+                        "reason": "restricted Hessian negative",
+                        "restricted_eigenvalues": [-1.0]}
+    cases.append(("controller: 'not assignable' claimed where Phi can assign x*",
+                  SELF_PCH_SPEC, d, False))
+    cases.append(("controller: correct 'not assignable' (saddle in x2)", SELF_PCH_SADDLE_SPEC,
+                  copy.deepcopy(SELF_PCH_SADDLE), True))
+    d = copy.deepcopy(SELF_PCH_SADDLE)
+    d["equilibrium"]["reason"] = ""
+    cases.append(("controller: 'not assignable' without a reason", SELF_PCH_SADDLE_SPEC, d,
+                  False))
+    d = copy.deepcopy(SELF_PCH_SADDLE)
+    d["equilibrium"]["restricted_eigenvalues"] = [1.0]
+    cases.append(("controller: restricted_eigenvalues of the wrong sign", SELF_PCH_SADDLE_SPEC,
+                  d, False))
+
+    cases.append(("controller: correct mechanical controller (K_v = 2)", SELF_MECH_SPEC,
+                  copy.deepcopy(SELF_MECH_GOOD), True))
+
+    def mech(label, **edit):
+        doctored(SELF_MECH_GOOD, SELF_MECH_SPEC, label, edit)
+    mech("mechanical u with its sign flipped", controller__u=["q2 - c + 2*p2"])
+    mech("mechanical u built with K_v = 1 instead of the spec's 2",
+         controller__u=["c - q2 - p2"])
+    mech("mechanical J_2 not the one used by u", J_2=[["0", "p1"], ["-p1", "0"]])
+    mech("mechanical kinetic energy not p' M_d^-1 p / 2",
+         H_d="p1^2/2 + p2^2/2 + q1^2/2 + (q2 - c)^2/2",
+         controller__H_d_general="p1^2/2 + p2^2/2 + q1^2/2 + Phi(q2)")
+    mech("mechanical M_d different from the design (M_d = M)", M_d=[["3", "0"], ["0", "1"]])
+    mech("mechanical hessian_eigenvalues off",
+         equilibrium__hessian_eigenvalues=[0.25, 1.0, 1.0, 1.0])
+    return cases
 
 
 def self_test(binary):
@@ -829,6 +1809,7 @@ def self_test(binary):
     d["solutions"][0].update({"status": "solved", "invariants": [], "particular": "x*y",
                               "general": "x*y + C", "verified": True})
     cases.append(("'solved' an incompatible system", SELF_INCOMPAT_SPEC, d, False))
+    cases += controller_cases()
     allok = True
     with tempfile.TemporaryDirectory() as tmp:
         for label, spec_text, result, should_pass in cases:
