@@ -23,6 +23,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Odeint
 if(TARGET yaml-cpp::yaml-cpp)
   set(IDAPBC_YAML yaml-cpp::yaml-cpp)
 else()
@@ -49,7 +50,7 @@ idapbc_stage(core SOURCES lib/core/src/error.cpp lib/core/src/suggest.cpp
              DEPS fmt::fmt)
 idapbc_stage(expr SOURCES lib/expr/src/symbol_table.cpp lib/expr/src/parse.cpp
              lib/expr/src/algebra.cpp lib/expr/src/tex_name.cpp lib/expr/src/print.cpp
-             lib/expr/src/trig.cpp
+             lib/expr/src/trig.cpp lib/expr/src/cse.cpp lib/expr/src/compile.cpp
              DEPS idapbc::core PkgConfig::GINAC PkgConfig::CLN)
 idapbc_stage(spec SOURCES lib/spec/src/source.cpp lib/spec/src/read_spec.cpp
              DEPS idapbc::expr ${IDAPBC_YAML})
@@ -67,9 +68,11 @@ idapbc_stage(solution SOURCES lib/solution/src/solution.cpp lib/solution/src/mec
              DEPS idapbc::integrals)
 idapbc_stage(control SOURCES lib/control/src/control.cpp lib/control/src/equilibrium.cpp
              DEPS idapbc::solution)
+idapbc_stage(simulate SOURCES lib/simulate/src/simulate.cpp
+             DEPS idapbc::control Boost::headers)
 idapbc_stage(emit SOURCES lib/emit/src/json.cpp lib/emit/src/latex.cpp lib/emit/src/text.cpp
              lib/emit/src/solution.cpp lib/emit/src/code.cpp
-             DEPS idapbc::control nlohmann_json::nlohmann_json)
+             DEPS idapbc::simulate nlohmann_json::nlohmann_json)
 idapbc_stage(pipeline SOURCES lib/pipeline/src/pipeline.cpp
              DEPS idapbc::emit)
 

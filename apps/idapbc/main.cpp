@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdlib>
 #include <fstream>
@@ -28,7 +30,37 @@ struct Options {
   bool standalone = false;
   double timeout = 60;
   std::string emit = "controller";  // solve: the last stage to run
+  // simulate
+  double t_end = 300;
+  std::string x0, csv, svg;
 };
+
+// "1, 2.5 -3" -> {1, 2.5, -3}; throws UserError on anything else.
+std::vector<double> numbers(const std::string& text, const std::string& option) {
+  std::vector<double> v;
+  std::string item;
+  auto flush = [&] {
+    if (item.empty()) return;
+    char* end = nullptr;
+    double d = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end != '\0' || !std::isfinite(d))
+      throw idapbc::UserError("usage", {"idapbc", 0, 0, ""}, option + ": '" + item + "' is not a number");
+    v.push_back(d);
+    item.clear();
+  };
+  for (char ch : text) {
+    if (ch == ',' || std::isspace(static_cast<unsigned char>(ch))) flush();
+    else item += ch;
+  }
+  flush();
+  return v;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw idapbc::UserError("io", {path, 0, 0, ""}, "cannot write the file");
+}
 
 int write_output(const Options& o, const std::string& text) {
   if (o.output.empty() || o.output == "-") {
@@ -127,6 +159,51 @@ int run_solve(const Options& o) {
   return sol.status() == "solved" ? code(ExitCode::ok) : code(ExitCode::not_solved);
 }
 
+int run_simulate(const Options& o) {
+  Watchdog watchdog(o.timeout, o);
+  const auto source = idapbc::spec::read_source(o.spec);
+  idapbc::Deadline deadline(o.timeout);
+  const auto result = idapbc::pipeline::run_solve(source, deadline, true);
+  const auto& sol = result.solution;
+  for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
+  const auto& c = result.controller;
+  if (!c || !c->chosen) {
+    std::string why = !c ? "the matching PDEs have no complete solution (status " + sol.status() + ")"
+                         : c->equilibrium.reason.empty() ? c->reason : c->equilibrium.reason;
+    std::cerr << o.spec << ": error[no_controller]: nothing to simulate: " << why << "\n";
+    return code(ExitCode::not_solved);
+  }
+  idapbc::simulate::Options so;
+  so.t_end = o.t_end;
+  so.x0 = numbers(o.x0, "--x0");
+  if (!so.x0.empty() && so.x0.size() != c->equilibrium.coordinates.size())
+    throw idapbc::UserError("usage", {"idapbc", 0, 0, ""},
+                            "--x0 needs " + std::to_string(c->equilibrium.coordinates.size()) +
+                                " values, one per state, not " + std::to_string(so.x0.size()));
+  idapbc::simulate::Simulation sim;
+  try {
+    sim = idapbc::simulate::simulate(sol, *c, so, deadline);
+  } catch (const idapbc::Timeout&) {
+    std::cerr << o.spec << ": error[timeout]: the time limit of " << o.timeout << " s was reached during the simulation\n";
+    return code(ExitCode::timeout);
+  }
+  const std::string name = sol.pfaffian.matching.model.spec.name;
+  write_file(o.csv.empty() ? name + "_sim.csv" : o.csv, idapbc::simulate::csv(sim));
+  write_file(o.svg.empty() ? name + "_sim.svg" : o.svg,
+             idapbc::simulate::svg(sim, name + ": closed loop from a perturbation of x*"));
+  std::string text;
+  if (o.format == "json") {
+    auto j = idapbc::emit::solution_json(sol, c);
+    j["simulation"] = idapbc::emit::simulation_json(sim);
+    text = j.dump(2);
+  } else {
+    text = idapbc::emit::simulation_text(sim);
+  }
+  int rc = write_output(o, text);
+  if (rc != 0) return rc;
+  return sim.converged && sim.H_d_decreasing ? code(ExitCode::ok) : code(ExitCode::not_solved);
+}
+
 void common_options(CLI::App* cmd, Options& o, const std::vector<std::string>& formats) {
   cmd->add_option("spec", o.spec, "Spec file (YAML or JSON); '-' reads standard input")->required();
   cmd->add_option("--format", o.format, "Output format")
@@ -153,6 +230,15 @@ int main(int argc, char** argv) {
   solve->add_option("--emit", o.emit, "Stop after this stage: pdes, pfaffian, solution, controller")
       ->check(CLI::IsMember({"pdes", "pfaffian", "solution", "controller"}));
 
+  CLI::App* sim = app.add_subcommand(
+      "simulate", "Integrate the closed loop from a perturbation of x*; CSV, SVG and a summary");
+  common_options(sim, o, {"text", "json"});
+  sim->add_option("--t-end", o.t_end, "Final time (default 300)")->check(CLI::PositiveNumber);
+  sim->add_option("--x0", o.x0, "Initial state, comma-separated (default: x* perturbed)");
+  sim->add_option("--csv", o.csv, "Trajectory file (default NAME_sim.csv)");
+  sim->add_option("--svg", o.svg, "Plot of the states and H_d (default NAME_sim.svg)");
+  sim->add_option("--timeout", o.timeout, "Stop after SECONDS (exit 3)")->check(CLI::NonNegativeNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -169,6 +255,7 @@ int main(int argc, char** argv) {
   try {
     if (pdes->parsed()) return run_pdes(o);
     if (solve->parsed()) return run_solve(o);
+    if (sim->parsed()) return run_simulate(o);
   } catch (const idapbc::UserError& e) {
     std::cerr << e.format() << "\n";
     return code(ExitCode::bad_input);

@@ -195,5 +195,10 @@ UserError phi_arguments(const Loc& l, std::string_view names, std::string_view a
           fmt::format("write it in {} and the parameters", allowed)};
 }
 
+UserError no_value(const Loc& l, std::string_view parameter) {
+  return {"no_value", l, fmt::format("parameter '{}' has no value; the simulation needs one", parameter),
+          "give it a number under 'parameters'"};
+}
+
 }  // namespace errors
 }  // namespace idapbc

@@ -169,6 +169,42 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
   return j;
 }
 
+nlohmann::json simulation_json(const simulate::Simulation& s) {
+  nlohmann::json j;
+  j["status"] = s.status;
+  if (!s.reason.empty()) j["reason"] = s.reason;
+  j["t_end"] = s.t_end;
+  j["t_reached"] = s.t_reached;
+  j["x0"] = numbers(s.x0);
+  j["x_star"] = numbers(s.x_star);
+  j["initial_distance"] = s.initial_distance;
+  j["final_distance"] = s.final_distance;
+  j["converged"] = s.converged;
+  j["H_d_initial"] = s.H_d_initial;
+  j["H_d_final"] = s.H_d_final;
+  j["H_d_decreasing"] = s.H_d_decreasing;
+  j["evaluations"] = s.evaluations;
+  j["samples"] = s.rows.size();
+  return j;
+}
+
+std::string simulation_text(const simulate::Simulation& s) {
+  std::ostringstream os;
+  os << fmt::format("simulation: {}{} (t = 0 .. {:.4g}, {} evaluations)\n", s.status,
+                    s.reason.empty() ? "" : " (" + s.reason + ")", s.t_reached, s.evaluations);
+  auto vec = [](const std::vector<double>& v) {
+    std::string r;
+    for (double x : v) r += (r.empty() ? "" : ", ") + fmt::format("{:.6g}", x);
+    return "[" + r + "]";
+  };
+  os << "  x0 = " << vec(s.x0) << ", x* = " << vec(s.x_star) << "\n";
+  os << fmt::format("  distance to x*: {:.6g} -> {:.6g}  ({})\n", s.initial_distance, s.final_distance,
+                    s.converged ? "converged" : "not converged");
+  os << fmt::format("  H_d: {:.10g} -> {:.10g}  ({})\n", s.H_d_initial, s.H_d_final,
+                    s.H_d_decreasing ? "non-increasing" : "NOT monotone");
+  return os.str();
+}
+
 std::string solution_text(const solution::Solution& sol, const std::optional<control::Controller>& c) {
   std::ostringstream os;
   os << pdes_text(sol.pfaffian);

@@ -68,5 +68,6 @@ UserError state_dependent(const Loc&, std::string_view what);
 
 // Design choices checked after solving
 UserError phi_arguments(const Loc&, std::string_view names, std::string_view allowed);
+UserError no_value(const Loc&, std::string_view parameter);  // simulation
 
 }  // namespace idapbc::errors

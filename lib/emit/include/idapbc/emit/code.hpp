@@ -23,16 +23,6 @@ namespace idapbc::emit {
 
 enum class Language { c, python, matlab };
 
-// Straight-line code: temporaries in evaluation order, then the outputs in
-// terms of them. A subexpression is shared when it occurs at least twice.
-struct Program {
-  std::vector<std::pair<GiNaC::symbol, GiNaC::ex>> temporaries;
-  std::vector<GiNaC::ex> outputs;
-};
-
-// Temporaries are named t1, t2, ... skipping the names in `taken`.
-Program common_subexpressions(const std::vector<GiNaC::ex>& outputs, const std::set<std::string>& taken);
-
 // The chosen controller (Controller::chosen must be set) as source code.
 std::string controller_code(const solution::Solution& s, const control::Controller& c, Language language);
 

@@ -8,6 +8,7 @@
 
 #include "idapbc/pfaffian/pfaffian.hpp"
 #include "idapbc/control/control.hpp"
+#include "idapbc/simulate/simulate.hpp"
 #include "idapbc/solution/solution.hpp"
 
 namespace idapbc::emit {
@@ -30,6 +31,10 @@ std::string pdes_latex(const pfaffian::Pfaffian& p, bool standalone);
 // The solve stage (SPEC.md: solutions, status, obstruction, timing_ms).
 nlohmann::json solution_json(const solution::Solution& s,
                              const std::optional<control::Controller>& c = std::nullopt);
+
+// The simulation's summary (SPEC.md: simulation), and as text.
+nlohmann::json simulation_json(const simulate::Simulation& s);
+std::string simulation_text(const simulate::Simulation& s);
 std::string solution_text(const solution::Solution& s,
                           const std::optional<control::Controller>& c = std::nullopt);
 std::string solution_latex(const solution::Solution& s, bool standalone);
