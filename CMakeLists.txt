@@ -76,7 +76,7 @@ idapbc_stage(emit SOURCES lib/emit/src/json.cpp lib/emit/src/latex.cpp lib/emit/
 idapbc_stage(pipeline SOURCES lib/pipeline/src/pipeline.cpp
              DEPS idapbc::emit)
 
-add_executable(idapbc apps/idapbc/main.cpp)
+add_executable(idapbc apps/idapbc/main.cpp apps/idapbc/batch.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(idapbc PRIVATE idapbc::pipeline CLI11::CLI11 Threads::Threads idapbc_warnings)
 target_compile_definitions(idapbc PRIVATE IDAPBC_VERSION="${PROJECT_VERSION}")

@@ -40,6 +40,9 @@ add_test(NAME golden.checker_can_fail
 add_test(NAME golden.paper_errata
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/crosscheck_paper.py)
 
+# The batch regression over every shipped spec (expect blocks checked).
+add_test(NAME batch.specs COMMAND ${BIN} batch ${SRC}/specs --jobs 2 --junit ${CMAKE_BINARY_DIR}/batch_specs.xml)
+
 add_test(NAME cli COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/cli/test_cli.py --idapbc ${BIN}
                           --specs ${SRC}/specs)
 if(EXISTS ${SRC}/tests/errors/run_errors.py)

@@ -14,6 +14,7 @@
 #include <thread>
 #include <iostream>
 
+#include "batch.hpp"
 #include "idapbc/emit/code.hpp"
 #include "idapbc/pipeline/pipeline.hpp"
 
@@ -151,7 +152,7 @@ int run_solve(const Options& o) {
     return write_output(o, idapbc::emit::controller_code(sol, *c, lang));
   }
   if (o.format == "json") text = idapbc::emit::solution_json(sol, result.controller).dump(2);
-  else if (o.format == "latex") text = idapbc::emit::solution_latex(sol, o.standalone);
+  else if (o.format == "latex") text = idapbc::emit::solution_latex(sol, o.standalone, result.controller);
   else text = idapbc::emit::solution_text(sol, result.controller);
   int rc = write_output(o, text);
   if (rc != 0) return rc;
@@ -239,6 +240,14 @@ int main(int argc, char** argv) {
   sim->add_option("--svg", o.svg, "Plot of the states and H_d (default NAME_sim.svg)");
   sim->add_option("--timeout", o.timeout, "Stop after SECONDS (exit 3)")->check(CLI::NonNegativeNumber);
 
+  idapbc::cli::BatchOptions bo;
+  CLI::App* batch = app.add_subcommand(
+      "batch", "Solve many specs, each in its own process: progress, summary table, JUnit XML");
+  batch->add_option("inputs", bo.inputs, "Directories (searched recursively) and spec files")->required();
+  batch->add_option("-j,--jobs", bo.jobs, "Specs solved at once (default: one per core)");
+  batch->add_option("--timeout", bo.timeout, "Per spec, in seconds (default 60)")->check(CLI::NonNegativeNumber);
+  batch->add_option("--junit", bo.junit, "Write a JUnit XML report to FILE");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -256,6 +265,12 @@ int main(int argc, char** argv) {
     if (pdes->parsed()) return run_pdes(o);
     if (solve->parsed()) return run_solve(o);
     if (sim->parsed()) return run_simulate(o);
+    if (batch->parsed()) {
+      char self[4096];
+      ssize_t len = ::readlink("/proc/self/exe", self, sizeof self - 1);
+      bo.self = len > 0 ? std::string(self, static_cast<std::size_t>(len)) : std::string(argv[0]);
+      return idapbc::cli::run_batch(bo);
+    }
   } catch (const idapbc::UserError& e) {
     std::cerr << e.format() << "\n";
     return code(ExitCode::bad_input);

@@ -136,6 +136,85 @@ class Cli(unittest.TestCase):
         self.assertIn("\\theta", p.stdout)
         self.assertNotIn("\\documentclass", p.stdout)
 
+    @unittest.skipUnless(shutil.which("pdflatex"), "pdflatex not installed")
+    def test_solve_latex_standalone_compiles(self):
+        for spec in shipped():
+            with tempfile.TemporaryDirectory() as d:
+                tex = os.path.join(d, "out.tex")
+                p = run("solve", spec, "--format", "latex", "--standalone", "-o", tex)
+                self.assertIn(p.returncode, (0, 1), p.stderr)
+                text = open(tex).read()
+                if json.loads(run("solve", spec, "--format", "json").stdout).get("H_d"):
+                    self.assertIn("H_{d}", text, spec)
+                c = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error",
+                                    "out.tex"], cwd=d, capture_output=True, text=True, timeout=120)
+                self.assertEqual(c.returncode, 0, (spec, c.stdout[-2000:]))
+
+    def test_batch_checks_expectations_and_writes_junit(self):
+        import xml.etree.ElementTree as ET
+        with tempfile.TemporaryDirectory() as d:
+            good = open(os.path.join(SPECS, "maglev.yaml")).read()
+            with open(os.path.join(d, "a_good.yaml"), "w") as f:
+                f.write(good)
+            bad = good.replace("expect: {status: solved, invariants: 1}",
+                               "expect: {status: solved, invariants: 2}")
+            self.assertNotEqual(bad, good)
+            with open(os.path.join(d, "b_bad.yaml"), "w") as f:
+                f.write(bad.replace("name: maglev", "name: maglev_bad"))
+            junit = os.path.join(d, "out.xml")
+            p = run("batch", d, "--jobs", "2", "--junit", junit)
+            self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+            self.assertIn("expected 2 invariants, got 1", p.stderr)
+            self.assertRegex(p.stdout, r"2 specs, 1 passed, 1 failed")
+            root = ET.parse(junit).getroot()
+            self.assertEqual(root.get("tests"), "2")
+            self.assertEqual(root.get("failures"), "1")
+            cases = {c.get("name"): c for c in root.iter("testcase")}
+            self.assertIsNone(cases["maglev"].find("failure"))
+            self.assertIsNotNone(cases["maglev_bad"].find("failure"))
+            os.remove(os.path.join(d, "b_bad.yaml"))
+            p = run("batch", d)
+            self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+
+    def test_batch_without_specs_is_a_usage_error(self):
+        with tempfile.TemporaryDirectory() as d:
+            p = run("batch", d)
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("error[usage]", p.stderr)
+
+    def test_simulate_converges_and_writes_csv_and_svg(self):
+        import xml.etree.ElementTree as ET
+        with tempfile.TemporaryDirectory() as d:
+            p = run("simulate", os.path.join(SPECS, "cable_planar.yaml"), "--format", "json",
+                    "--t-end", "60", cwd=d)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            sim = json.loads(p.stdout)["simulation"]
+            self.assertTrue(sim["converged"])
+            self.assertTrue(sim["H_d_decreasing"])
+            self.assertLess(sim["final_distance"], 1e-2 * sim["initial_distance"])
+            rows = open(os.path.join(d, "cable_planar_sim.csv")).read().splitlines()
+            self.assertEqual(rows[0], "t,x,y,theta,p1,p2,p3,H_d,u1,u2")
+            self.assertGreater(len(rows), 100)
+            self.assertEqual(ET.parse(os.path.join(d, "cable_planar_sim.svg")).getroot().tag,
+                             "{http://www.w3.org/2000/svg}svg")
+
+    def test_simulate_bad_x0_is_a_usage_error(self):
+        with tempfile.TemporaryDirectory() as d:
+            p = run("simulate", os.path.join(SPECS, "cable_planar.yaml"), "--x0", "1,2", cwd=d)
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("--x0 needs 6 values, one per state, not 2", p.stderr)
+            p = run("simulate", os.path.join(SPECS, "cable_planar.yaml"), "--x0", "1,a", cwd=d)
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("--x0: 'a' is not a number", p.stderr)
+
+    def test_code_needs_an_assigned_equilibrium(self):
+        for fmt in ("c", "python", "matlab"):
+            p = run("solve", os.path.join(SPECS, "maglev.yaml"), "--format", fmt)
+            self.assertEqual(p.returncode, 1)
+            self.assertEqual(p.stdout, "")
+            self.assertIn("error[no_controller]: no controller to emit: no Phi makes x* a strict "
+                          "minimum", p.stderr)
+
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()

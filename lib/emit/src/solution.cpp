@@ -165,6 +165,13 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     j["controller"] = cj;
     j["equilibrium"] = equilibrium_json(c->equilibrium);
   }
+  const auto& ex = model.spec.expect;
+  if (ex.status || ex.invariants) {
+    nlohmann::json e = nlohmann::json::object();
+    if (ex.status) e["status"] = *ex.status;
+    if (ex.invariants) e["invariants"] = *ex.invariants;
+    j["expect"] = e;
+  }
   j["timing_ms"] = sol.milliseconds;
   return j;
 }
@@ -253,7 +260,8 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
   return os.str();
 }
 
-std::string solution_latex(const solution::Solution& sol, bool standalone) {
+std::string solution_latex(const solution::Solution& sol, bool standalone,
+                           const std::optional<control::Controller>& c) {
   std::ostringstream os;
   std::string pdes = pdes_latex(sol.pfaffian, standalone);
   std::size_t end = pdes.rfind("\\end{document}");
@@ -271,6 +279,17 @@ std::string solution_latex(const solution::Solution& sol, bool standalone) {
       lines.push_back(fmt::format("  {} &= {}", s.implicit ? "0" : u,
                                   s.implicit ? solution::general_solution(s, expr::Style::latex).substr(0, solution::general_solution(s, expr::Style::latex).size() - 4)
                                              : solution::general_solution(s, expr::Style::latex)));
+    for (std::size_t k = 0; k < lines.size(); ++k) os << lines[k] << (k + 1 < lines.size() ? " \\\\\n" : "\n");
+    os << "\\end{align}\n";
+  }
+  if (c && !c->general.u.empty()) {
+    const control::Law& law = c->law();
+    std::vector<std::string> lines;
+    if (c->chosen && c->equilibrium.Phi) lines.push_back("  \\Phi &= " + to_latex(*c->equilibrium.Phi));
+    lines.push_back("  H_{d} &= " + to_latex(law.H_d));
+    for (std::size_t i = 0; i < law.u.size(); ++i)
+      lines.push_back(fmt::format("  u_{{{}}} &= {}", i + 1, to_latex(law.u[i])));
+    os << "\\begin{align}\n";
     for (std::size_t k = 0; k < lines.size(); ++k) os << lines[k] << (k + 1 < lines.size() ? " \\\\\n" : "\n");
     os << "\\end{align}\n";
   }

@@ -37,6 +37,9 @@ nlohmann::json simulation_json(const simulate::Simulation& s);
 std::string simulation_text(const simulate::Simulation& s);
 std::string solution_text(const solution::Solution& s,
                           const std::optional<control::Controller>& c = std::nullopt);
-std::string solution_latex(const solution::Solution& s, bool standalone);
+// Invariants, particular and general solution; with a controller also Phi,
+// H_d and u (the chosen law, else the general one with Phi free).
+std::string solution_latex(const solution::Solution& s, bool standalone,
+                           const std::optional<control::Controller>& c = std::nullopt);
 
 }  // namespace idapbc::emit
