@@ -40,6 +40,10 @@ add_test(NAME golden.checker_can_fail
 add_test(NAME golden.paper_errata
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/crosscheck_paper.py)
 
+# Every JSON result (pdes, solve, simulate) against specs/result.schema.json.
+add_test(NAME schema COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/schema/validate.py --idapbc ${BIN}
+                             --schema ${SRC}/specs/result.schema.json ${shipped_specs} ${pde_specs} ${unseen_specs})
+
 # The batch regression over every shipped spec (expect blocks checked).
 add_test(NAME batch.specs COMMAND ${BIN} batch ${SRC}/specs --jobs 2 --junit ${CMAKE_BINARY_DIR}/batch_specs.xml)
 

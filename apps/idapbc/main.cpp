@@ -2,6 +2,7 @@
 // mapped here and nowhere else (listed in the README). No mathematics here.
 #include <CLI/CLI.hpp>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -11,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <iostream>
 
@@ -31,6 +33,7 @@ struct Options {
   bool standalone = false;
   double timeout = 60;
   std::string emit = "controller";  // solve: the last stage to run
+  double memory_mib = 2048;          // address-space limit; 0: none
   // simulate
   double t_end = 300;
   std::string x0, csv, svg;
@@ -205,12 +208,41 @@ int run_simulate(const Options& o) {
   return sim.converged && sim.H_d_decreasing ? code(ExitCode::ok) : code(ExitCode::not_solved);
 }
 
+// The address space is capped so that no input can exhaust the machine: an
+// allocation beyond it fails (std::bad_alloc, reported as error[memory]).
+// Not under AddressSanitizer, which reserves terabytes of address space.
+#if defined(__SANITIZE_ADDRESS__)
+#define IDAPBC_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define IDAPBC_ASAN 1
+#endif
+#endif
+void limit_memory(double mib) {
+#ifndef IDAPBC_ASAN
+  if (mib <= 0) return;
+  rlimit r{};
+  r.rlim_cur = r.rlim_max = static_cast<rlim_t>(mib * 1024 * 1024);
+  ::setrlimit(RLIMIT_AS, &r);
+#else
+  (void)mib;
+#endif
+}
+
+int memory_exhausted(const Options& o) {
+  std::cerr << o.spec << ": error[memory]: the memory limit of " << o.memory_mib
+            << " MiB was reached; nothing is reported that was not verified\n";
+  return code(ExitCode::timeout);
+}
+
 void common_options(CLI::App* cmd, Options& o, const std::vector<std::string>& formats) {
   cmd->add_option("spec", o.spec, "Spec file (YAML or JSON); '-' reads standard input")->required();
   cmd->add_option("--format", o.format, "Output format")
       ->check(CLI::IsMember(formats));
   cmd->add_option("-o,--output", o.output, "Write the output to FILE instead of standard output");
   cmd->add_flag("--standalone", o.standalone, "LaTeX: a complete document for pdflatex");
+  cmd->add_option("--memory-limit", o.memory_mib, "Address-space limit in MiB (default 2048; 0: none)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 }  // namespace
@@ -261,6 +293,7 @@ int main(int argc, char** argv) {
     return code(ExitCode::bad_input);
   }
 
+  if (!batch->parsed()) limit_memory(o.memory_mib);
   try {
     if (pdes->parsed()) return run_pdes(o);
     if (solve->parsed()) return run_solve(o);
@@ -274,7 +307,12 @@ int main(int argc, char** argv) {
   } catch (const idapbc::UserError& e) {
     std::cerr << e.format() << "\n";
     return code(ExitCode::bad_input);
+  } catch (const std::bad_alloc&) {
+    return memory_exhausted(o);
   } catch (const std::exception& e) {
+    auto* se = dynamic_cast<const std::system_error*>(&e);
+    if (se && se->code() == std::errc::resource_unavailable_try_again)
+      return memory_exhausted(o);  // no memory left for a thread's stack
     std::cerr << "idapbc: internal error (please report): " << e.what() << "\n";
     return code(ExitCode::internal);
   }

@@ -207,6 +207,16 @@ class Cli(unittest.TestCase):
             self.assertEqual(p.returncode, 2)
             self.assertIn("--x0: 'a' is not a number", p.stderr)
 
+    @unittest.skipIf("ASAN_OPTIONS" in os.environ, "the limit is off under AddressSanitizer")
+    def test_memory_limit_is_a_clear_error(self):
+        p = run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--memory-limit", "16")
+        self.assertEqual(p.returncode, 3, p.stderr)
+        self.assertEqual(p.stdout, "")
+        self.assertRegex(p.stderr, r"mems_switch.yaml: error\[memory\]: the memory limit of 16 MiB "
+                                   r"was reached; nothing is reported that was not verified\n$")
+        p = run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--memory-limit", "2048")
+        self.assertEqual(p.returncode, 0, p.stderr)
+
     def test_code_needs_an_assigned_equilibrium(self):
         for fmt in ("c", "python", "matlab"):
             p = run("solve", os.path.join(SPECS, "maglev.yaml"), "--format", fmt)

@@ -80,7 +80,7 @@ std::optional<ex> to_symbols(const ex& c, const ex& call, const symbol& u, const
 
 }  // namespace
 
-void solve_mechanical(Solution& out, const Deadline& deadline) {
+void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip) {
   const model::Model& m0 = out.pfaffian.matching.model;
   Kinetic kin;
   matching::Kinetic km = matching::kinetic_matching(m0);
@@ -226,13 +226,26 @@ void solve_mechanical(Solution& out, const Deadline& deadline) {
           if (expr::vanishes(Md.determinant())) continue;
           auto pd = positive_definite(Md, m0);
           if (pd && !*pd) continue;
+          if (kin.solution) {  // an admissible constant after the chosen one
+            kin.more_choices = true;
+            break;
+          }
+          if (skip > 0) {  // admissible, but passed over on request
+            --skip;
+            kin.passed_over.push_back(cv);
+            continue;
+          }
           solved = sub;
           kin.solution = uc;
           kin.M_d_positive = pd;
           kin.choice = fmt::format("C = {}: {}", cv,
                                    pd ? "the smallest |C| in {0, 1, -1, 2, -2, 10, -10} with M_d positive definite at the equilibrium"
                                       : "M_d nonsingular (no equilibrium given: positive definiteness not checked)");
-          break;
+          if (!kin.passed_over.empty()) {
+            std::string skipped;
+            for (int c : kin.passed_over) skipped += (skipped.empty() ? "" : ", ") + std::to_string(c);
+            kin.choice += fmt::format(" for which x* can be made a strict minimum of H_d (not so with C = {})", skipped);
+          }
         }
         kin.status = kin.solution ? "solved" : "unsolved";
         if (!kin.solution) kin.reason = "no constant C in the family gives a nonsingular, positive definite M_d";

@@ -480,14 +480,14 @@ std::string Solution::status() const {
   return "solved";
 }
 
-Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline) {
+Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const SolveOptions& options) {
   auto t0 = std::chrono::steady_clock::now();
   Solution out{p, {}, std::nullopt, 0};
   std::vector<const matching::Pde*> pdes;
   for (const auto& e : p.matching.pdes) pdes.push_back(&e);
   if (p.matching.model.spec.kind == spec::Kind::mechanical && p.matching.model.kinetic_shaping) {
     try {
-      solve_mechanical(out, deadline);
+      solve_mechanical(out, deadline, options.skip_constants);
     } catch (const Timeout&) {
       out.solutions.clear();
       Solved s;

@@ -12,6 +12,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
 // Kinetic-energy matching solved for the unknowns of M_d, then the
 // potential-energy PDE with the solved M_d. Fills out.kinetic, out.solutions
 // and replaces out.pfaffian by the potential-energy PDE's.
-void solve_mechanical(Solution& out, const Deadline& deadline);
+// `skip`: pass over that many admissible constants of M_d's family.
+void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip = 0);
 
 }  // namespace idapbc::solution

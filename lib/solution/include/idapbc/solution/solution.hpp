@@ -50,6 +50,8 @@ struct Kinetic {
   std::optional<GiNaC::ex> solution;  // the chosen f(q)
   std::string family;                 // f(q) = ... with the free constant C
   std::string choice;                 // why this C
+  bool more_choices = false;          // another admissible C follows the chosen one
+  std::vector<int> passed_over;       // admissible constants skipped on request
   std::optional<GiNaC::matrix> M_d, J_2;
   std::optional<bool> M_d_positive;   // at the equilibrium, with the parameter values
   bool verified = false;              // KE matching holds for all p with M_d and J_2
@@ -68,7 +70,14 @@ struct Solution {
   std::string status() const;
 };
 
-Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline);
+struct SolveOptions {
+  // Mechanical specs whose M_d has a one-constant family: pass over the first
+  // `skip_constants` admissible constants (the pipeline asks for the next one when
+  // the equilibrium cannot be assigned with the first).
+  std::size_t skip_constants = 0;
+};
+
+Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const SolveOptions& options = {});
 
 // The general solution as text: "Phi(phi_1, ...) + particular" or
 // "Phi(phi_1, ...) = 0" (implicit).
