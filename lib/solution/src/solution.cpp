@@ -153,10 +153,19 @@ ex tidy(const ex& phi, const std::vector<symbol>& x) {
     }
     return c;
   };
-  if (GiNaC::is_a<GiNaC::add>(p))
-    for (std::size_t i = 0; i < p.nops(); ++i) g = g.is_zero() ? coeff_of(p.op(i)) : GiNaC::gcd(g, coeff_of(p.op(i)));
-  else
+  if (GiNaC::is_a<GiNaC::add>(p)) {
+    // GiNaC::gcd takes polynomials over the rationals only (not sqrt(44), log(2), ...)
+    for (std::size_t i = 0; i < p.nops(); ++i) {
+      ex c = coeff_of(p.op(i));
+      if (!c.info(GiNaC::info_flags::rational_polynomial)) {
+        g = 0;
+        break;
+      }
+      g = g.is_zero() ? c : GiNaC::gcd(g, c);
+    }
+  } else {
     g = coeff_of(p);
+  }
   if (!g.is_zero() && !has_var(g)) p = GiNaC::normal(p / g);
   p = GiNaC::collect_common_factors(p);
   if (expr::leading_minus(p)) p = -p;
