@@ -46,3 +46,17 @@ if(EXISTS ${SRC}/tests/errors/run_errors.py)
   add_test(NAME errors COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/errors/run_errors.py --idapbc ${BIN}
                                --dir ${SRC}/tests/errors)
 endif()
+
+# Property test: 200 random solvable PDEs of a fixed seed, solved and checked independently
+# (tests/property/README.md); the cases it found stay in tests/property/regressions.
+add_test(NAME property COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/property/run_property.py
+                               --idapbc ${BIN} --count 200 --seed 1 --jobs 2 --quiet)
+set_tests_properties(property PROPERTIES PROCESSORS 2 TIMEOUT 900)
+add_test(NAME property.checker_can_fail
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/property/run_property.py --self-test)
+file(GLOB property_regressions ${SRC}/tests/property/regressions/*.yaml)
+foreach(spec IN LISTS property_regressions)
+  get_filename_component(stem ${spec} NAME_WE)
+  add_test(NAME solve.property.${stem}
+           COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_solution.py --idapbc ${BIN} ${spec})
+endforeach()
