@@ -72,10 +72,14 @@ class AtomSpace {
   }
 
   // Reduction modulo the relations sin^2 + cos^2 = 1 and r^2 = h.
+  // GiNaC::rem takes polynomials over the rationals: constants such as log(2) or sqrt(3)
+  // are temporary symbols meanwhile.
   ex reduce(const ex& p) const {
-    ex q = p.expand();
-    for (const auto& [lead, rel] : relations_) q = GiNaC::rem(q, rel, GiNaC::ex_to<symbol>(lead));
-    return q.expand();
+    GiNaC::exmap repl;
+    ex q = p.expand().to_rational(repl);
+    for (const auto& [lead, rel] : relations_)
+      q = GiNaC::rem(q, rel.to_rational(repl), GiNaC::ex_to<symbol>(lead));
+    return q.subs(repl, GiNaC::subs_options::no_pattern).expand();
   }
 
   // Largest exponent allowed for a generator (sin-like generators: 1).
