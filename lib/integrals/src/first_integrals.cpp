@@ -14,7 +14,9 @@ namespace {
 using GiNaC::ex;
 using GiNaC::symbol;
 
-// Numeric rank of rows of expressions evaluated at a few random points.
+// Numeric rank of rows of expressions evaluated at a few random points (three where all
+// of them are real and finite: (x3 - 2*x1)^b is not at most points, and a rank of 0 from
+// no point at all is wrong).
 std::size_t numeric_rank(const std::vector<std::vector<ex>>& rows, const std::vector<symbol>& x) {
   if (rows.empty()) return 0;
   std::mt19937 rng(4242);
@@ -26,7 +28,8 @@ std::size_t numeric_rank(const std::vector<std::vector<ex>>& rows, const std::ve
       for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
         if (GiNaC::is_a<GiNaC::symbol>(*it)) syms.insert(*it);
     }
-  for (int attempt = 0; attempt < 3; ++attempt) {
+  int good = 0;
+  for (int attempt = 0; attempt < 40 && good < 3; ++attempt) {
     GiNaC::exmap point;
     for (const auto& s : syms) point[s] = GiNaC::numeric(std::round(pick(rng) * 1e6) / 1e6);
     std::vector<std::vector<double>> m;
@@ -45,6 +48,7 @@ std::size_t numeric_rank(const std::vector<std::vector<ex>>& rows, const std::ve
       m.push_back(row);
     }
     if (!ok) continue;
+    ++good;
     // Gaussian elimination with partial pivoting.
     std::size_t rank = 0, cols = m[0].size();
     double scale = 0;
