@@ -32,8 +32,10 @@ endif()
 add_library(idapbc_warnings INTERFACE)
 target_compile_options(idapbc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 if(IDAPBC_SANITIZE)
-  target_compile_options(idapbc_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(idapbc_warnings INTERFACE -fsanitize=address,undefined)
+  target_compile_options(idapbc_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(idapbc_warnings INTERFACE -fsanitize=address,undefined
+                      -fno-sanitize-recover=undefined)
 endif()
 
 # idapbc_stage(NAME SOURCES... DEPS ...): one pipeline stage library.
