@@ -365,6 +365,8 @@ def main():
     ap.add_argument("--timeout", type=float, default=10)
     ap.add_argument("--table", help="also write the table (markdown) to this file")
     ap.add_argument("--records", help="write one JSON line per problem to this file")
+    ap.add_argument("--from-records", metavar="FILE",
+                    help="print the table of saved records instead of running")
     ap.add_argument("--save", help="directory for the specs and results of findings")
     ap.add_argument("--print-spec", type=int, metavar="INDEX")
     ap.add_argument("--quiet", action="store_true")
@@ -376,6 +378,10 @@ def main():
     if args.print_spec is not None:
         sys.stdout.write(generator.problem(args.seed, args.print_spec).spec_yaml())
         return 0
+    if args.from_records:
+        with open(args.from_records) as fh:
+            print(table([json.loads(line) for line in fh if line.strip()]))
+        return 0
     if not args.idapbc:
         ap.error("--idapbc is required")
     binary = os.path.abspath(args.idapbc)
@@ -383,9 +389,13 @@ def main():
     t0 = time.monotonic()
     recs = []
     ctx = multiprocessing.get_context("fork")
+    out = open(args.records, "w") if args.records else None   # written as they come
     with ctx.Pool(max(1, args.jobs)) as pool:
         for rec in pool.imap_unordered(run_one, jobs):
             recs.append(rec)
+            if out:
+                out.write(json.dumps(rec) + "\n")
+                out.flush()
             bad = rec["wrong"] or rec["outcome"] == "crash"
             if bad or not args.quiet:
                 print(f"[{len(recs)}/{args.count}] #{rec['index']} {rec['class']} n={rec['n']}: "
@@ -407,10 +417,8 @@ def main():
     if args.table:
         with open(args.table, "w") as fh:
             fh.write(tab + "\n")
-    if args.records:
-        with open(args.records, "w") as fh:
-            for r in recs:
-                fh.write(json.dumps(r) + "\n")
+    if out:
+        out.close()
     wrong = [r for r in recs if r["wrong"]]
     crash = [r for r in recs if r["outcome"] == "crash"]
     if wrong or crash:
