@@ -98,25 +98,41 @@ struct CallArgNormalizer : GiNaC::map_function {
   }
 };
 
+// Values of an expression at random points (call next() with 50 digits set):
+// symbols and unknown function calls (arguments in normal form) get random values.
+class RandomValues {
+ public:
+  explicit RandomValues(const GiNaC::ex& e) {
+    CallArgNormalizer norm;
+    n_ = norm(e);
+    collect(n_, symbols_, calls_);
+  }
+  // The value at the next point; throws at a pole.
+  GiNaC::ex next() {
+    GiNaC::exmap point;
+    for (const auto& s : symbols_) point[s] = GiNaC::numeric(pick_(rng_), 1000);
+    GiNaC::exmap at_calls;  // calls first: subs() substitutes inside arguments before matching
+    for (const auto& c : calls_) at_calls[c] = GiNaC::numeric(pick_(rng_), 1000);
+    return GiNaC::evalf(n_.subs(at_calls, GiNaC::subs_options::no_pattern)
+                            .subs(point, GiNaC::subs_options::no_pattern));
+  }
+
+ private:
+  GiNaC::ex n_;
+  GiNaC::exset symbols_, calls_;
+  std::mt19937 rng_{12345};
+  std::uniform_int_distribution<int> pick_{300, 2300};
+};
+
 // Zero at 20 random points (50 digits)? Points with poles are skipped.
 bool numerically_zero_impl(const GiNaC::ex& n0) {
-  CallArgNormalizer norm;
-  const GiNaC::ex n = norm(n0);
-  GiNaC::exset symbols, calls;
-  collect(n, symbols, calls);
+  RandomValues values(n0);
   DigitsGuard digits(50);
-  std::mt19937 rng(12345);
-  std::uniform_int_distribution<int> pick(300, 2300);
   const GiNaC::numeric tol = GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(10), -35));
   int zeros = 0;
   for (int attempt = 0; attempt < 30 && zeros < 20; ++attempt) {
-    GiNaC::exmap point;
-    for (const auto& s : symbols) point[s] = GiNaC::numeric(pick(rng), 1000);
-    GiNaC::exmap at_calls;  // calls first: subs() substitutes inside arguments before matching
-    for (const auto& c : calls) at_calls[c] = GiNaC::numeric(pick(rng), 1000);
     try {
-      GiNaC::ex v = GiNaC::evalf(n.subs(at_calls, GiNaC::subs_options::no_pattern)
-                                     .subs(point, GiNaC::subs_options::no_pattern));
+      GiNaC::ex v = values.next();
       if (!GiNaC::is_a<GiNaC::numeric>(v)) return false;
       if (GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) > tol) return false;
       ++zeros;
@@ -127,10 +143,30 @@ bool numerically_zero_impl(const GiNaC::ex& n0) {
   return zeros >= 20;
 }
 
+// Clearly nonzero at a random point (50 digits, |value| > 1e-20, far above the
+// 1e-35 of the zero test): then `e` is not identically zero, and the normal form,
+// the expensive part, is not needed. Poles and non-numeric values decide nothing.
+bool clearly_nonzero(const GiNaC::ex& e) {
+  RandomValues values(e);
+  DigitsGuard digits(50);
+  const GiNaC::numeric tol = GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(10), -20));
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    try {
+      GiNaC::ex v = values.next();
+      if (!GiNaC::is_a<GiNaC::numeric>(v)) return false;
+      return GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) > tol;
+    } catch (const std::exception&) {
+      // a pole at this point: try another
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string zero_evidence(const GiNaC::ex& e) {
   if (e.is_zero()) return "symbolic";
+  if (clearly_nonzero(e)) return "";
   GiNaC::ex n = normal_form(e);
   if (n.is_zero()) return "symbolic";
   return numerically_zero_impl(n) ? "numeric" : "";

@@ -1,6 +1,8 @@
 // Kinetic-energy matching (see kinetic.hpp).
 #include "idapbc/matching/kinetic.hpp"
 
+#include <array>
+
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/matching/matching.hpp"
 
@@ -41,12 +43,15 @@ Kinetic kinetic_matching(const model::Model& m) {
   GiNaC::matrix Mdinv = normal_matrix(m.M_d.inverse());
   // J_2 skew, linear in p.
   k.J2 = GiNaC::matrix(n, n);
+  // alpha index -> (i, j, l): J2(i, j) = -J2(j, i) has the term alpha p_l.
+  std::vector<std::array<unsigned, 3>> where;
   for (unsigned i = 0; i < n; ++i)
     for (unsigned j = i + 1; j < n; ++j) {
       ex e = 0;
       for (unsigned l = 0; l < n; ++l) {
         GiNaC::symbol a("alpha" + std::to_string(i + 1) + std::to_string(j + 1) + "_" + std::to_string(l + 1));
         k.alpha.push_back(a);
+        where.push_back({i, j, l});
         e += a * p[l];
       }
       k.J2(i, j) = e;
@@ -60,33 +65,82 @@ Kinetic kinetic_matching(const model::Model& m) {
   GiNaC::matrix gp = left_annihilator(m.G);
   GiNaC::matrix E = gp.mul(inner);
   k.E = E;
-  // Coefficients of p_a p_b.
-  std::vector<ex> eqs;
+  // Coefficients of p_a p_b, read off without p: the matching expression is a
+  // quadratic form in p, so each coefficient is built from the entries directly
+  // (a normal form over all of p at once is far more expensive). The row's
+  // equations are cleared of the common denominator (the lcm of the
+  // coefficients' denominators, that of the whole row's normal form).
+  const unsigned na = static_cast<unsigned>(k.alpha.size());
+  struct Coef {
+    std::vector<ex> A;  // per alpha
+    ex rest;            // alpha-free part
+  };
+  std::vector<std::vector<ex>> eqA;
+  std::vector<ex> eqb;
   for (unsigned r = 0; r < E.rows(); ++r) {
-    ex num = GiNaC::normal(E(r, 0)).numer().expand();
+    std::vector<Coef> cs;
     for (unsigned a = 0; a < n; ++a)
       for (unsigned b = a; b < n; ++b) {
-        ex c = a == b ? num.coeff(p[a], 2) : num.coeff(p[a], 1).coeff(p[b], 1);
-        GiNaC::exmap zero;
-        for (const auto& s : p) zero[s] = 0;
-        c = c.subs(zero).expand();
-        if (!c.is_zero()) eqs.push_back(c);
+        Coef c;
+        // grad(p' W p) -> coefficient of p_a p_b: d/dq (W_ab + W_ba), or W_aa.
+        auto quad_coef = [&](const GiNaC::matrix& W, unsigned i) {
+          ex w = a == b ? W(a, a) : W(a, b) + W(b, a);
+          return w.diff(q[i]);
+        };
+        ex rest = 0;
+        for (unsigned i = 0; i < n; ++i) {
+          if (gp(r, i).is_zero()) continue;
+          ex t = quad_coef(Minv, i);
+          for (unsigned j = 0; j < n; ++j)
+            if (!m.Md_Minv(i, j).is_zero()) t -= m.Md_Minv(i, j) * quad_coef(Mdinv, j);
+          rest += gp(r, i) * t;
+        }
+        c.rest = GiNaC::normal(rest);
+        // 2 J2 Mdinv p: alpha (i, j, l) puts alpha p_l (Mdinv p)_j in row i and
+        // -alpha p_l (Mdinv p)_i in row j; p_l (Mdinv p)_x has the coefficient
+        // [l = a] Mdinv_xb + [a != b][l = b] Mdinv_xa at p_a p_b.
+        auto pm = [&](unsigned x, unsigned l) {
+          ex v = 0;
+          if (l == a) v += Mdinv(x, b);
+          if (a != b && l == b) v += Mdinv(x, a);
+          return v;
+        };
+        for (unsigned idx = 0; idx < na; ++idx) {
+          const auto [i, j, l] = where[idx];
+          c.A.push_back(GiNaC::normal(2 * (gp(r, i) * pm(j, l) - gp(r, j) * pm(i, l))));
+        }
+        cs.push_back(std::move(c));
       }
-  }
-  const unsigned na = static_cast<unsigned>(k.alpha.size());
-  k.A = GiNaC::matrix(static_cast<unsigned>(eqs.size()), std::max(na, 1u));
-  k.b = GiNaC::matrix(static_cast<unsigned>(eqs.size()), 1);
-  for (unsigned r = 0; r < eqs.size(); ++r) {
-    GiNaC::exmap zero;
-    for (unsigned l = 0; l < na; ++l) {
-      k.A(r, l) = GiNaC::normal(eqs[r].coeff(k.alpha[l], 1));
-      zero[k.alpha[l]] = 0;
+    // The common denominator of the row (as numer(normal(row)) would clear it).
+    GiNaC::exmap repl;
+    GiNaC::ex l = 1;
+    auto den_of = [&](const ex& e) { return e.to_rational(repl).denom(); };
+    for (const auto& c : cs) {
+      if (!c.rest.is_zero()) l = GiNaC::lcm(l, den_of(c.rest));
+      for (const auto& x : c.A)
+        if (!x.is_zero()) l = GiNaC::lcm(l, den_of(x));
     }
-    k.b(r, 0) = GiNaC::normal(-eqs[r].subs(zero));
+    const ex L = l.subs(repl, GiNaC::subs_options::no_pattern);
+    auto scaled = [&](const ex& e) { return e.is_zero() ? e : GiNaC::normal(e * L); };
+    for (const auto& c : cs) {
+      bool zero = c.rest.is_zero();
+      for (const auto& x : c.A) zero = zero && x.is_zero();
+      if (zero) continue;
+      std::vector<ex> row;
+      for (const auto& x : c.A) row.push_back(scaled(x));
+      eqA.push_back(std::move(row));
+      eqb.push_back(scaled(-c.rest));
+    }
   }
-  if (eqs.empty()) return k;
+  k.A = GiNaC::matrix(static_cast<unsigned>(eqb.size()), std::max(na, 1u));
+  k.b = GiNaC::matrix(static_cast<unsigned>(eqb.size()), 1);
+  for (unsigned r = 0; r < eqb.size(); ++r) {
+    for (unsigned l = 0; l < na; ++l) k.A(r, l) = eqA[r][l];
+    k.b(r, 0) = eqb[r];
+  }
+  if (eqb.empty()) return k;
   GiNaC::matrix w = na > 0 ? left_annihilator(k.A)
-                           : GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(static_cast<unsigned>(eqs.size())));
+                           : GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(static_cast<unsigned>(eqb.size())));
   for (unsigned r = 0; r < w.rows(); ++r) {
     ex c = 0;
     for (unsigned i = 0; i < w.cols(); ++i) c += w(r, i) * k.b(i, 0);
