@@ -7,6 +7,7 @@ project(idapbc VERSION 0.1.0 LANGUAGES CXX)
 
 option(IDAPBC_BUILD_TESTS "Build the test suite" ON)
 option(IDAPBC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(IDAPBC_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments every library)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -78,6 +79,10 @@ find_package(Threads REQUIRED)
 target_link_libraries(idapbc PRIVATE idapbc::pipeline CLI11::CLI11 Threads::Threads idapbc_warnings)
 target_compile_definitions(idapbc PRIVATE IDAPBC_VERSION="${PROJECT_VERSION}")
 set_target_properties(idapbc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/apps/idapbc)
+
+if(IDAPBC_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(IDAPBC_BUILD_TESTS)
   enable_testing()
