@@ -46,3 +46,8 @@ if(EXISTS ${SRC}/tests/errors/run_errors.py)
   add_test(NAME errors COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/errors/run_errors.py --idapbc ${BIN}
                                --dir ${SRC}/tests/errors)
 endif()
+
+# Inputs found by the fuzz targets (fuzz/, scripts/fuzz), replayed through
+# the normal binary: exit 0, 1 or 2 within 5 s, never a crash or a hang.
+add_test(NAME fuzz_regressions COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/fuzz/replay.py --idapbc ${BIN}
+                                       --dir ${SRC}/tests/fuzz)
