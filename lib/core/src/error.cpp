@@ -11,6 +11,22 @@ std::string position(const SourceLocation& w) {
   if (w.line > 0) return fmt::format("{}:{}:{}", w.file, w.line, w.column);
   return w.file;
 }
+
+// A diagnostic is one line: control characters from the spec (a key or name
+// spanning lines in YAML) are shown escaped, as in "a\nb".
+std::string one_line(std::string s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    auto u = static_cast<unsigned char>(c);
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (u < 0x20 || u == 0x7f) out += fmt::format("\\x{:02x}", u);
+    else out += c;
+  }
+  return out;
+}
 }  // namespace
 
 UserError::UserError(std::string id, SourceLocation where, std::string message, std::string hint)
@@ -24,7 +40,7 @@ std::string UserError::format() const {
   std::string out = fmt::format("{}: error[{}]: {}", position(where_), id_, message_);
   if (!where_.path.empty()) out += fmt::format(" (at {})", where_.path);
   if (!hint_.empty()) out += "; " + hint_;
-  return out;
+  return one_line(std::move(out));
 }
 
 InternalError::InternalError(const std::string& what, const char* file, int line)
@@ -33,7 +49,7 @@ InternalError::InternalError(const std::string& what, const char* file, int line
 std::string Warning::format() const {
   std::string out = fmt::format("{}: warning[{}]: {}", position(where), id, message);
   if (!where.path.empty()) out += fmt::format(" (at {})", where.path);
-  return out;
+  return one_line(std::move(out));
 }
 
 namespace errors {
