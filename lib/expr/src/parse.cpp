@@ -7,6 +7,7 @@
 //           primary := number | name | name '(' sum (',' sum)* ')' | '(' sum ')'
 #include "idapbc/expr/parse.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <functional>
 #include <sstream>
@@ -203,6 +204,7 @@ class Parser {
     std::size_t epos = peek().pos;
     GiNaC::ex expo = unary(depth + 1);
     check_exponent(expo, epos);
+    check_power_size(base, expo, t.pos);
     if (base.is_zero() && GiNaC::is_a<GiNaC::numeric>(expo) &&
         !GiNaC::ex_to<GiNaC::numeric>(expo).is_positive())
       throw errors::division_by_zero(at(t.pos));
@@ -221,6 +223,34 @@ class Parser {
       if (s.size() > 40) s = s.substr(0, 20) + "...";
       throw errors::exponent_too_large(at(pos), s, limits_.max_exponent);
     }
+  }
+
+  // GiNaC raises numbers (and a product's numeric factor) to integer powers
+  // at once, so ((99^100)^100)^100 would compute a number of millions of
+  // digits before any limit saw it. A power is refused when the numbers of
+  // its base, raised to it, could exceed the digit limit of literals.
+  void check_power_size(const GiNaC::ex& base, const GiNaC::ex& expo, std::size_t pos) const {
+    if (!GiNaC::is_a<GiNaC::numeric>(expo)) return;
+    const GiNaC::numeric k = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(expo).numer());
+    if (k <= 1 || !k.is_integer()) return;
+    double digits = 0.30103 * static_cast<double>(max_bits(base)) * k.to_double();
+    if (digits > static_cast<double>(limits_.max_digits))
+      throw errors::number_too_long(at(pos), limits_.max_digits);
+  }
+
+  // The largest numerator or denominator among the numbers of `e`, in bits.
+  static long max_bits(const GiNaC::ex& e) {
+    if (GiNaC::is_a<GiNaC::numeric>(e)) {
+      const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
+      long bits = 0;
+      for (const GiNaC::numeric& part : {n.real(), n.imag()})
+        if (part.is_rational())
+          bits = std::max<long>(bits, part.numer().int_length() + part.denom().int_length());
+      return bits;
+    }
+    long bits = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) bits = std::max(bits, max_bits(e.op(i)));
+    return bits;
   }
 
   GiNaC::ex number(const Token& t) const {

@@ -89,6 +89,16 @@ TEST_F(Fixture, LimitsRefuseQuickly) {
   EXPECT_NE(err(std::string(2000, '9')).find("error[number_too_long]"), std::string::npos);
 }
 
+// Issue 6 (fuzzing): nested numeric powers computed numbers of millions of
+// digits before any limit looked (tests/fuzz/expr/nested_numeric_powers).
+TEST_F(Fixture, Issue6NestedNumericPowersRefusedBeforeComputing) {
+  EXPECT_EQ(err("((((99^100)^100)^100)^100)"),
+            "t.yaml:5:21: error[number_too_long]: a number has more than 1000 digits (at /H)");
+  EXPECT_EQ(err("(99^100*x)^100").find("error[number_too_long]") != std::string::npos, true);
+  EXPECT_EQUIV(p("(2*x)^100"), GiNaC::pow(2, 100) * GiNaC::pow(x, 100));
+  EXPECT_EQUIV(p("(99^100)^(1/2)"), GiNaC::pow(99, 50));
+}
+
 TEST(SymbolTable, DuplicatesAndReserved) {
   expr::SymbolTable t;
   t.declare_symbol("x", expr::NameKind::state, {"t.yaml", 2, 3, "/states/0"});
