@@ -67,6 +67,12 @@ UserError input_too_large(const Loc& l, std::size_t bytes, std::size_t limit) {
   return {"input_too_large", l,
           fmt::format("the spec is {} bytes; the limit is {} bytes", bytes, limit)};
 }
+UserError expanded_too_large(const Loc& l, std::size_t limit) {
+  return {"input_too_large", l,
+          fmt::format("the expressions of the spec, with YAML aliases expanded, are longer than "
+                      "{} characters",
+                      limit)};
+}
 UserError empty_spec(const Loc& l) { return {"empty_spec", l, "the spec is empty"}; }
 UserError syntax(const Loc& l, std::string_view what) {
   return {"syntax", l, fmt::format("invalid YAML/JSON: {}", what)};

@@ -48,6 +48,10 @@ GiNaC::matrix Matrix::to_ginac() const {
 namespace {
 
 constexpr int kMaxNesting = 64;
+// Expression and name text read per spec. Without aliases it is at most the file
+// (1 MiB); a YAML alias repeats a node without repeating its text, so
+// [&r [x1, x1, ...], *r, *r, ...] asks for quadratically many parses.
+constexpr std::size_t kMaxExpanded = 1 << 20;
 
 using Keys = std::vector<std::string>;
 
@@ -230,6 +234,7 @@ class Reader {
       std::string p = fmt::format("{}/{}", path, i);
       const YAML::Node e = n[i];
       if (!e.IsScalar()) throw errors::wrong_type(loc(e, p), what, "a list of names", "a list containing " + type_name(e));
+      spend(e, p);
       out.emplace_back(e.Scalar(), loc(e, p));
     }
     return out;
@@ -248,7 +253,15 @@ class Reader {
     if (!n.IsScalar())
       throw errors::wrong_type(loc(n, path), what, "an expression", type_name(n));
     SourceLocation where = text_loc(n, path);
+    spend(n, path);
     return {expr::parse(n.Scalar(), spec_.symbols, where), loc(n, path)};
+  }
+
+  // Charges a scalar's text to the budget of parsed text (kMaxExpanded):
+  // every expression and every name in a list.
+  void spend(const YAML::Node& n, const std::string& path) {
+    expanded_ += n.Scalar().size() + 1;
+    if (expanded_ > kMaxExpanded) throw errors::expanded_too_large(loc(n, path), kMaxExpanded);
   }
 
   Matrix matrix(const YAML::Node& n, const std::string& path, const std::string& what,
@@ -405,6 +418,7 @@ class Reader {
       if (!p.value.IsNull()) {
         if (!p.value.IsScalar()) throw errors::parameter_not_numeric(loc(p.value, p.path), p.key);
         GiNaC::ex v;
+        spend(p.value, p.path);
         try {
           v = expr::parse(p.value.Scalar(), constants, text_loc(p.value, p.path));
         } catch (const UserError& err) {
@@ -575,6 +589,7 @@ class Reader {
   const SourceText& src_;
   Spec& spec_;
   std::map<std::string, SourceLocation> key_locs_;  // path -> position of its key
+  std::size_t expanded_ = 0;                         // text parsed so far
 };
 
 }  // namespace

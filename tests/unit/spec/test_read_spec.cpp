@@ -106,3 +106,18 @@ TEST(ReadSpec, StructureErrors) {
             "t.yaml:1:1: error[missing_kind]: the spec must give one problem: 'states' (port-Hamiltonian), "
             "'mechanical' or 'pde' (at /)");
 }
+
+// Issue 6 (fuzzing): YAML aliases repeat a node without repeating its text,
+// so a 10 kB spec asked for millions of parses (tests/fuzz/spec/alias_*).
+TEST(ReadSpec, Issue6AliasesCannotMultiplyTheWork) {
+  std::string row = "[&r [x";
+  for (int i = 1; i < 1000; ++i) row += ", x";
+  row += "]";
+  for (int i = 1; i < 1000; ++i) row += ", *r";
+  row += "]";
+  EXPECT_EQ(test::error_of([&] { test::read("name: a\nstates: [x]\nH: x\nJ: " + row + "\ng: [[1]]\n"); }),
+            "t.yaml:4:867: error[input_too_large]: the expressions of the spec, with YAML aliases "
+            "expanded, are longer than 1048576 characters (at /J/524/286)");
+  // Without aliases the same entries are read (and refused by shape later).
+  EXPECT_NO_THROW(test::read("name: a\nstates: [x]\nH: x\nJ: [[x, x], [x, x]]\ng: [[1]]\n"));
+}

@@ -14,6 +14,7 @@ using Loc = SourceLocation;
 // Input files
 UserError cannot_read(const Loc&, std::string_view reason);
 UserError input_too_large(const Loc&, std::size_t bytes, std::size_t limit);
+UserError expanded_too_large(const Loc&, std::size_t limit);  // YAML aliases
 UserError empty_spec(const Loc&);
 UserError syntax(const Loc&, std::string_view what);  // YAML/JSON syntax
 UserError nesting_too_deep(const Loc&, int limit);
