@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <functional>
+#include <optional>
 #include <sstream>
 
 #include "idapbc/core/errors.hpp"
@@ -182,6 +183,7 @@ class Parser {
         if (r.is_zero()) throw errors::division_by_zero(at(t.pos));
         e = guarded(t.pos, "the quotient", [&] { return e / r; });
       }
+      check_numbers(e, t.pos);
     }
     return e;
   }
@@ -208,7 +210,9 @@ class Parser {
     if (base.is_zero() && GiNaC::is_a<GiNaC::numeric>(expo) &&
         !GiNaC::ex_to<GiNaC::numeric>(expo).is_positive())
       throw errors::division_by_zero(at(t.pos));
-    return guarded(t.pos, "the power", [&] { return GiNaC::pow(base, expo); });
+    GiNaC::ex e = guarded(t.pos, "the power", [&] { return GiNaC::pow(base, expo); });
+    check_numbers(e, t.pos);
+    return e;
   }
 
   void check_exponent(const GiNaC::ex& expo, std::size_t pos) const {
@@ -225,31 +229,61 @@ class Parser {
     }
   }
 
-  // GiNaC raises numbers (and a product's numeric factor) to integer powers
-  // at once, so ((99^100)^100)^100 would compute a number of millions of
-  // digits before any limit saw it. A power is refused when the numbers of
-  // its base, raised to it, could exceed the digit limit of literals.
+  // GiNaC computes with numbers at once: it raises them (and a product's
+  // numeric factor) to integer powers, and multiplies numeric factors into
+  // a product's coefficient or a sum's terms. So ((99^100)^100)^100 or
+  // 99^100*99^100*... would build numbers of millions of digits before any
+  // limit saw them. Numbers computed at the top two levels of a product or
+  // power (the only places GiNaC combines them) are limited to
+  // max_value_digits, and a power that would surely exceed it is refused
+  // before it is computed.
   void check_power_size(const GiNaC::ex& base, const GiNaC::ex& expo, std::size_t pos) const {
     if (!GiNaC::is_a<GiNaC::numeric>(expo)) return;
     const GiNaC::numeric k = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(expo).numer());
-    if (k <= 1 || !k.is_integer()) return;
-    double digits = 0.30103 * static_cast<double>(max_bits(base)) * k.to_double();
-    if (digits > static_cast<double>(limits_.max_digits))
-      throw errors::number_too_long(at(pos), limits_.max_digits);
+    // A number of b bits is at least 2^(b-1); its k-th power at least 2^(k(b-1)).
+    long b = max_bits(base, -1);
+    if (b > 1 && k.to_double() * static_cast<double>(b - 1) >
+                     3.3219281 * static_cast<double>(limits_.max_value_digits))
+      throw errors::number_too_long(at(pos), limits_.max_value_digits);
   }
 
-  // The largest numerator or denominator among the numbers of `e`, in bits.
-  static long max_bits(const GiNaC::ex& e) {
+  void check_numbers(const GiNaC::ex& e, std::size_t pos, int depth = 2) {
+    if (GiNaC::is_a<GiNaC::numeric>(e)) {
+      const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
+      for (const GiNaC::numeric& part : {n.real(), n.imag()})
+        if (part.is_rational() && (too_long(part.numer()) || too_long(part.denom())))
+          throw errors::number_too_long(at(pos), limits_.max_value_digits);
+      return;
+    }
+    if (depth == 0) return;
+    for (std::size_t i = 0; i < e.nops(); ++i) check_numbers(e.op(i), pos, depth - 1);
+  }
+
+  // |n| >= 10^max_value_digits, decided by its bit length where it can be.
+  bool too_long(const GiNaC::numeric& n) {
+    const double bits = static_cast<double>(n.int_length());
+    const double limit = 3.3219281 * static_cast<double>(limits_.max_value_digits);
+    if (bits < limit - 1) return false;
+    if (bits > limit + 1) return true;
+    if (!value_limit_)
+      value_limit_ = GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(10), limits_.max_value_digits));
+    return GiNaC::abs(n) >= *value_limit_;
+  }
+
+  // The largest bit length of a numerator or denominator among the numbers
+  // of `e`, down to `depth` levels (-1: all).
+  static long max_bits(const GiNaC::ex& e, int depth) {
     if (GiNaC::is_a<GiNaC::numeric>(e)) {
       const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
       long bits = 0;
       for (const GiNaC::numeric& part : {n.real(), n.imag()})
         if (part.is_rational())
-          bits = std::max<long>(bits, part.numer().int_length() + part.denom().int_length());
+          bits = std::max<long>({bits, part.numer().int_length(), part.denom().int_length()});
       return bits;
     }
     long bits = 0;
-    for (std::size_t i = 0; i < e.nops(); ++i) bits = std::max(bits, max_bits(e.op(i)));
+    if (depth == 0) return bits;
+    for (std::size_t i = 0; i < e.nops(); ++i) bits = std::max(bits, max_bits(e.op(i), depth - 1));
     return bits;
   }
 
@@ -373,6 +407,7 @@ class Parser {
   ParseLimits limits_;
   std::vector<Token> tokens_;
   std::size_t next_ = 0;
+  std::optional<GiNaC::numeric> value_limit_;  // 10^max_value_digits, made when needed
 };
 
 // Counts tree nodes up to `cap`; reports oversize exponents.

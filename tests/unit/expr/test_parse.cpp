@@ -93,10 +93,16 @@ TEST_F(Fixture, LimitsRefuseQuickly) {
 // digits before any limit looked (tests/fuzz/expr/nested_numeric_powers).
 TEST_F(Fixture, Issue6NestedNumericPowersRefusedBeforeComputing) {
   EXPECT_EQ(err("((((99^100)^100)^100)^100)"),
-            "t.yaml:5:21: error[number_too_long]: a number has more than 1000 digits (at /H)");
+            "t.yaml:5:21: error[number_too_long]: a number has more than 2000 digits (at /H)");
   EXPECT_EQ(err("(99^100*x)^100").find("error[number_too_long]") != std::string::npos, true);
   EXPECT_EQUIV(p("(2*x)^100"), GiNaC::pow(2, 100) * GiNaC::pow(x, 100));
   EXPECT_EQUIV(p("(99^100)^(1/2)"), GiNaC::pow(99, 50));
+  // Products multiply numbers too (tests/fuzz/expr/product_of_big_powers).
+  EXPECT_EQ(err("9999999999^100*(x + 9999999999^100)*10^100"),
+            "t.yaml:5:45: error[number_too_long]: a number has more than 2000 digits (at /H)");
+  const std::string nines(1000, '9');
+  EXPECT_EQUIV(p(nines + "e1000*x/" + nines), GiNaC::pow(10, 1000) * x);
+  EXPECT_EQUIV(p("(9999999999^100)^2/9999999999^100/9999999999^100"), GiNaC::ex(1));
 }
 
 TEST(SymbolTable, DuplicatesAndReserved) {

@@ -22,6 +22,7 @@ struct ParseLimits {
   int max_depth = 200;             // nesting of parentheses and operators
   int max_exponent = 100;          // |n| for numeric exponents
   std::size_t max_digits = 1000;   // digits in one number literal
+  std::size_t max_value_digits = 2000;  // digits of a number it computes (1000 nines e1000)
   std::size_t max_nodes = 200000;  // size of the built expression tree
 };
 
