@@ -257,6 +257,18 @@ class Reader {
     return {expr::parse(n.Scalar(), spec_.symbols, where), loc(n, path)};
   }
 
+  // evalf, with a pole or a number beyond CLN's floats (exp(exp(exp(100)))
+  // throws cln::runtime_exception "Out of virtual memory") as a located error.
+  static GiNaC::ex evaluate(const GiNaC::ex& e, const SourceLocation& where, const std::string& what) {
+    try {
+      return GiNaC::evalf(e);
+    } catch (const GiNaC::pole_error&) {
+      throw errors::undefined_value(where, what);
+    } catch (const std::runtime_error&) {
+      throw errors::bad_value(where, fmt::format("{} is too large to evaluate", what));
+    }
+  }
+
   // Charges a scalar's text to the budget of parsed text (kMaxExpanded):
   // every expression and every name in a list.
   void spend(const YAML::Node& n, const std::string& path) {
@@ -427,7 +439,7 @@ class Reader {
             throw errors::parameter_not_numeric(loc(p.value, p.path), p.key);
           throw;
         }
-        GiNaC::ex f = GiNaC::evalf(v);
+        GiNaC::ex f = evaluate(v, loc(p.value, p.path), fmt::format("the value of parameter '{}'", p.key));
         if (!GiNaC::is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real())
           throw errors::parameter_not_numeric(loc(p.value, p.path), p.key);
         par.value = GiNaC::ex_to<GiNaC::numeric>(GiNaC::is_a<GiNaC::numeric>(v) ? v : f);
@@ -552,16 +564,18 @@ class Reader {
       GiNaC::exmap values;
       for (const auto& p : spec_.parameters)
         if (p.value) values[p.symbol] = *p.value;
+      const std::string what = fmt::format("the equilibrium value of '{}'", a.key);
+      GiNaC::ex at_values;
       try {
-        GiNaC::ex f = GiNaC::evalf(v.value.subs(values));
-        if (GiNaC::is_a<GiNaC::numeric>(f) && !GiNaC::ex_to<GiNaC::numeric>(f).is_real()) {
-          std::ostringstream os;
-          os << v.value.subs(values);
-          throw errors::bad_value(v.where, fmt::format("the equilibrium value of '{}' must be real, not {}",
-                                                       a.key, os.str()));
-        }
+        at_values = v.value.subs(values);
       } catch (const GiNaC::pole_error&) {
-        throw errors::undefined_value(v.where, fmt::format("the equilibrium value of '{}'", a.key));
+        throw errors::undefined_value(v.where, what);
+      }
+      GiNaC::ex f = evaluate(at_values, v.where, what);
+      if (GiNaC::is_a<GiNaC::numeric>(f) && !GiNaC::ex_to<GiNaC::numeric>(f).is_real()) {
+        std::ostringstream os;
+        os << at_values;
+        throw errors::bad_value(v.where, fmt::format("{} must be real, not {}", what, os.str()));
       }
       given.insert(a.key);
       spec_.equilibrium.push_back({GiNaC::ex_to<GiNaC::symbol>(s->value), v});

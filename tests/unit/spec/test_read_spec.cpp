@@ -121,3 +121,15 @@ TEST(ReadSpec, Issue6AliasesCannotMultiplyTheWork) {
   // Without aliases the same entries are read (and refused by shape later).
   EXPECT_NO_THROW(test::read("name: a\nstates: [x]\nH: x\nJ: [[x, x], [x, x]]\ng: [[1]]\n"));
 }
+
+// Issue 6 (fuzzing): a value beyond CLN's floats made evalf throw
+// cln::runtime_exception, an internal error (tests/fuzz/spec/*_overflow.yaml).
+TEST(ReadSpec, Issue6ValuesTooLargeToEvaluate) {
+  const std::string head = "name: a\nstates: [x]\nH: x\nJ: [[0]]\ng: [[1]]\n";
+  EXPECT_EQ(test::error_of([&] { test::read(head + "parameters: {k: \"exp(exp(exp(100)))\"}\n"); }),
+            "t.yaml:6:17: error[bad_value]: the value of parameter 'k' is too large to evaluate "
+            "(at /parameters/k)");
+  EXPECT_EQ(test::error_of([&] { test::read(head + "design: {equilibrium: {x: \"exp(exp(exp(100)))\"}}\n"); }),
+            "t.yaml:6:27: error[bad_value]: the equilibrium value of 'x' is too large to evaluate "
+            "(at /design/equilibrium/x)");
+}
