@@ -1,15 +1,17 @@
 # Unit tests, one folder per module, one executable (several small TUs).
 add_executable(unit_tests
   core/test_suggest.cpp core/test_error.cpp
-  expr/test_parse.cpp expr/test_algebra.cpp expr/test_print.cpp
+  expr/test_parse.cpp expr/test_algebra.cpp expr/test_print.cpp expr/test_compile.cpp
   spec/test_read_spec.cpp
   model/test_model.cpp
   matching/test_matching.cpp matching/test_kinetic.cpp
   pfaffian/test_pfaffian.cpp
   integrals/test_quadrature.cpp integrals/test_ode.cpp integrals/test_ansatz.cpp
   solution/test_solution.cpp
-  emit/test_emit.cpp)
+  control/test_equilibrium.cpp
+  emit/test_emit.cpp emit/test_code.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(unit_tests PRIVATE IDAPBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(unit_tests PRIVATE idapbc::pipeline GTest::gtest_main idapbc_warnings)
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

@@ -211,5 +211,16 @@ UserError state_dependent(const Loc& l, std::string_view what) {
   return {"state_dependent", l, std::string(what)};
 }
 
+UserError phi_arguments(const Loc& l, std::string_view names, std::string_view allowed) {
+  return {"phi_arguments", l,
+          fmt::format("'Phi' must be a function of the invariants only, but it uses {}", names),
+          fmt::format("write it in {} and the parameters", allowed)};
+}
+
+UserError no_value(const Loc& l, std::string_view parameter) {
+  return {"no_value", l, fmt::format("parameter '{}' has no value; the simulation needs one", parameter),
+          "give it a number under 'parameters'"};
+}
+
 }  // namespace errors
 }  // namespace idapbc

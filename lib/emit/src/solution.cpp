@@ -27,6 +27,48 @@ nlohmann::json matrix_json(const GiNaC::matrix& m) {
   return a;
 }
 
+nlohmann::json numbers(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(x);
+  return a;
+}
+
+nlohmann::json equilibrium_json(const control::Equilibrium& e) {
+  nlohmann::json j;
+  j["assignable"] = e.assignable;
+  if (!e.reason.empty()) j["reason"] = e.reason;
+  if (!e.given) return j;
+  nlohmann::json x = nlohmann::json::object();
+  for (const auto& s : e.coordinates) {
+    auto it = e.point.find(s);
+    if (it != e.point.end()) x[s.get_name()] = to_string(it->second);
+  }
+  j["x"] = x;
+  j["invariants_at_x"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < e.xi_star.size(); ++k)
+    j["invariants_at_x"].push_back(nlohmann::json{{"name", e.xi[k].get_name()}, {"value", to_string(e.xi_star[k])}});
+  if (e.Phi) {
+    j["Phi"] = to_string(*e.Phi);
+    j["Phi_source"] = e.user_Phi ? "spec" : "chosen";
+  }
+  if (!e.a.empty()) {
+    j["a"] = nlohmann::json::array();
+    for (const auto& a : e.a) j["a"].push_back(to_string(a));
+  }
+  if (e.kappa) j["kappa"] = to_string(*e.kappa);
+  j["grad_zero"] = e.grad_zero ? nlohmann::json(*e.grad_zero) : nlohmann::json(nullptr);
+  if (e.grad_zero && *e.grad_zero) j["grad_zero_verified_by"] = e.grad_verified_by;
+  j["hessian_positive"] = e.hessian_positive ? nlohmann::json(*e.hessian_positive) : nlohmann::json(nullptr);
+  if (!e.eigenvalues.empty()) j["hessian_eigenvalues"] = numbers(e.eigenvalues);
+  if (!e.restricted_hessian.empty()) {
+    nlohmann::json r = nlohmann::json::array();
+    for (const auto& row : e.restricted_hessian) r.push_back(numbers(row));
+    j["restricted_hessian"] = r;
+    j["restricted_eigenvalues"] = numbers(e.restricted_eigenvalues);
+  }
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json solution_json(const solution::Solution& sol, const std::optional<control::Controller>& c) {
@@ -107,18 +149,67 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     if (!sol.solutions.empty() && sol.solutions.back().status != "unsolved" && sol.solutions.back().particular)
       j["V_d"] = solution::general_solution(sol.solutions.back());
   }
-  if (c && !c->u.empty()) {
-    j["H_d"] = to_string(c->H_d);
+  if (c && !c->general.u.empty()) {
+    const control::Law& law = c->law();
+    j["H_d"] = to_string(law.H_d);
     nlohmann::json cj;
     cj["u"] = nlohmann::json::array();
-    for (const auto& u : c->u) cj["u"].push_back(to_string(u));
-    cj["closed_loop_verified"] = c->closed_loop_verified;
-    if (c->closed_loop_verified) cj["verified_by"] = c->verified_by;
-    cj["Phi"] = "free: any smooth function of the invariants (choose it for a strict minimum at x*)";
+    for (const auto& u : law.u) cj["u"].push_back(to_string(u));
+    cj["closed_loop_verified"] = law.closed_loop_verified;
+    if (law.closed_loop_verified) cj["verified_by"] = law.verified_by;
+    cj["Phi"] = c->equilibrium.Phi && c->chosen ? to_string(*c->equilibrium.Phi)
+                                                : "free: any smooth function of the invariants";
+    cj["H_d_general"] = to_string(c->general.H_d);
+    cj["u_general"] = nlohmann::json::array();
+    for (const auto& u : c->general.u) cj["u_general"].push_back(to_string(u));
     j["controller"] = cj;
+    j["equilibrium"] = equilibrium_json(c->equilibrium);
+  }
+  const auto& ex = model.spec.expect;
+  if (ex.status || ex.invariants) {
+    nlohmann::json e = nlohmann::json::object();
+    if (ex.status) e["status"] = *ex.status;
+    if (ex.invariants) e["invariants"] = *ex.invariants;
+    j["expect"] = e;
   }
   j["timing_ms"] = sol.milliseconds;
   return j;
+}
+
+nlohmann::json simulation_json(const simulate::Simulation& s) {
+  nlohmann::json j;
+  j["status"] = s.status;
+  if (!s.reason.empty()) j["reason"] = s.reason;
+  j["t_end"] = s.t_end;
+  j["t_reached"] = s.t_reached;
+  j["x0"] = numbers(s.x0);
+  j["x_star"] = numbers(s.x_star);
+  j["initial_distance"] = s.initial_distance;
+  j["final_distance"] = s.final_distance;
+  j["converged"] = s.converged;
+  j["H_d_initial"] = s.H_d_initial;
+  j["H_d_final"] = s.H_d_final;
+  j["H_d_decreasing"] = s.H_d_decreasing;
+  j["evaluations"] = s.evaluations;
+  j["samples"] = s.rows.size();
+  return j;
+}
+
+std::string simulation_text(const simulate::Simulation& s) {
+  std::ostringstream os;
+  os << fmt::format("simulation: {}{} (t = 0 .. {:.4g}, {} evaluations)\n", s.status,
+                    s.reason.empty() ? "" : " (" + s.reason + ")", s.t_reached, s.evaluations);
+  auto vec = [](const std::vector<double>& v) {
+    std::string r;
+    for (double x : v) r += (r.empty() ? "" : ", ") + fmt::format("{:.6g}", x);
+    return "[" + r + "]";
+  };
+  os << "  x0 = " << vec(s.x0) << ", x* = " << vec(s.x_star) << "\n";
+  os << fmt::format("  distance to x*: {:.6g} -> {:.6g}  ({})\n", s.initial_distance, s.final_distance,
+                    s.converged ? "converged" : "not converged");
+  os << fmt::format("  H_d: {:.10g} -> {:.10g}  ({})\n", s.H_d_initial, s.H_d_final,
+                    s.H_d_decreasing ? "non-increasing" : "NOT monotone");
+  return os.str();
 }
 
 std::string solution_text(const solution::Solution& sol, const std::optional<control::Controller>& c) {
@@ -148,16 +239,29 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
     if (k.M_d_positive) os << "  M_d positive definite at the equilibrium: " << (*k.M_d_positive ? "yes" : "no") << "\n";
     if (k.status == "solved") os << "  verified (for all p, with J_2): " << (k.verified ? "yes" : "no") << "\n";
   }
-  if (c && !c->u.empty()) {
-    os << "H_d = " << to_string(c->H_d) << "\n";
-    for (std::size_t i = 0; i < c->u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(c->u[i]) << "\n";
-    os << "closed loop = target: " << (c->closed_loop_verified ? "yes (" + c->verified_by + ")" : "no") << "\n";
+  if (c && !c->general.u.empty()) {
+    const auto& e = c->equilibrium;
+    const control::Law& law = c->law();
+    if (c->chosen && e.Phi) os << "Phi = " << to_string(*e.Phi) << (e.user_Phi ? "    [from the spec]\n" : "    [chosen]\n");
+    os << "H_d = " << to_string(law.H_d) << "\n";
+    for (std::size_t i = 0; i < law.u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(law.u[i]) << "\n";
+    os << "closed loop = target: " << (law.closed_loop_verified ? "yes (" + law.verified_by + ")" : "no") << "\n";
+    os << "equilibrium: " << (e.assignable ? "assigned" : "not assigned");
+    if (!e.reason.empty()) os << " (" << e.reason << ")";
+    os << "\n";
+    if (e.grad_zero) os << "  grad H_d(x*) = 0: " << (*e.grad_zero ? "yes (" + e.grad_verified_by + ")" : "no") << "\n";
+    if (!e.eigenvalues.empty()) {
+      os << "  Hessian eigenvalues at x*:";
+      for (double v : e.eigenvalues) os << fmt::format(" {:.6g}", v);
+      os << (e.hessian_positive && *e.hessian_positive ? "  (positive definite)\n" : "\n");
+    }
   }
   os << fmt::format("time: {:.1f} ms\n", sol.milliseconds);
   return os.str();
 }
 
-std::string solution_latex(const solution::Solution& sol, bool standalone) {
+std::string solution_latex(const solution::Solution& sol, bool standalone,
+                           const std::optional<control::Controller>& c) {
   std::ostringstream os;
   std::string pdes = pdes_latex(sol.pfaffian, standalone);
   std::size_t end = pdes.rfind("\\end{document}");
@@ -175,6 +279,17 @@ std::string solution_latex(const solution::Solution& sol, bool standalone) {
       lines.push_back(fmt::format("  {} &= {}", s.implicit ? "0" : u,
                                   s.implicit ? solution::general_solution(s, expr::Style::latex).substr(0, solution::general_solution(s, expr::Style::latex).size() - 4)
                                              : solution::general_solution(s, expr::Style::latex)));
+    for (std::size_t k = 0; k < lines.size(); ++k) os << lines[k] << (k + 1 < lines.size() ? " \\\\\n" : "\n");
+    os << "\\end{align}\n";
+  }
+  if (c && !c->general.u.empty()) {
+    const control::Law& law = c->law();
+    std::vector<std::string> lines;
+    if (c->chosen && c->equilibrium.Phi) lines.push_back("  \\Phi &= " + to_latex(*c->equilibrium.Phi));
+    lines.push_back("  H_{d} &= " + to_latex(law.H_d));
+    for (std::size_t i = 0; i < law.u.size(); ++i)
+      lines.push_back(fmt::format("  u_{{{}}} &= {}", i + 1, to_latex(law.u[i])));
+    os << "\\begin{align}\n";
     for (std::size_t k = 0; k < lines.size(); ++k) os << lines[k] << (k + 1 < lines.size() ? " \\\\\n" : "\n");
     os << "\\end{align}\n";
   }
