@@ -40,6 +40,10 @@ add_test(NAME golden.checker_can_fail
 add_test(NAME golden.paper_errata
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/crosscheck_paper.py)
 
+# Every JSON result (pdes, solve, simulate) against specs/result.schema.json.
+add_test(NAME schema COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/schema/validate.py --idapbc ${BIN}
+                             --schema ${SRC}/specs/result.schema.json ${shipped_specs} ${pde_specs} ${unseen_specs})
+
 # The batch regression over every shipped spec (expect blocks checked).
 add_test(NAME batch.specs COMMAND ${BIN} batch ${SRC}/specs --jobs 2 --junit ${CMAKE_BINARY_DIR}/batch_specs.xml)
 
@@ -49,6 +53,20 @@ if(EXISTS ${SRC}/tests/errors/run_errors.py)
   add_test(NAME errors COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/errors/run_errors.py --idapbc ${BIN}
                                --dir ${SRC}/tests/errors)
 endif()
+
+# Property test: 200 random solvable PDEs of a fixed seed, solved and checked independently
+# (tests/property/README.md); the cases it found stay in tests/property/regressions.
+add_test(NAME property COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/property/run_property.py
+                               --idapbc ${BIN} --count 200 --seed 1 --jobs 2 --quiet)
+set_tests_properties(property PROPERTIES PROCESSORS 2 TIMEOUT 900)
+add_test(NAME property.checker_can_fail
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/property/run_property.py --self-test)
+file(GLOB property_regressions ${SRC}/tests/property/regressions/*.yaml)
+foreach(spec IN LISTS property_regressions)
+  get_filename_component(stem ${spec} NAME_WE)
+  add_test(NAME solve.property.${stem}
+           COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_solution.py --idapbc ${BIN} ${spec})
+endforeach()
 
 # Inputs found by the fuzz targets (fuzz/, scripts/fuzz), replayed through
 # the normal binary: exit 0, 1 or 2 within 5 s, never a crash or a hang.
