@@ -67,3 +67,8 @@ foreach(spec IN LISTS property_regressions)
   add_test(NAME solve.property.${stem}
            COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_solution.py --idapbc ${BIN} ${spec})
 endforeach()
+
+# Inputs found by the fuzz targets (fuzz/, scripts/fuzz), replayed through
+# the normal binary: exit 0, 1 or 2 within 5 s, never a crash or a hang.
+add_test(NAME fuzz_regressions COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/fuzz/replay.py --idapbc ${BIN}
+                                       --dir ${SRC}/tests/fuzz)

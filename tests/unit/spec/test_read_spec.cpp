@@ -106,3 +106,30 @@ TEST(ReadSpec, StructureErrors) {
             "t.yaml:1:1: error[missing_kind]: the spec must give one problem: 'states' (port-Hamiltonian), "
             "'mechanical' or 'pde' (at /)");
 }
+
+// Issue 6 (fuzzing): YAML aliases repeat a node without repeating its text,
+// so a 10 kB spec asked for millions of parses (tests/fuzz/spec/alias_*).
+TEST(ReadSpec, Issue6AliasesCannotMultiplyTheWork) {
+  std::string row = "[&r [x";
+  for (int i = 1; i < 1000; ++i) row += ", x";
+  row += "]";
+  for (int i = 1; i < 1000; ++i) row += ", *r";
+  row += "]";
+  EXPECT_EQ(test::error_of([&] { test::read("name: a\nstates: [x]\nH: x\nJ: " + row + "\ng: [[1]]\n"); }),
+            "t.yaml:4:867: error[input_too_large]: the expressions of the spec, with YAML aliases "
+            "expanded, are longer than 1048576 characters (at /J/524/286)");
+  // Without aliases the same entries are read (and refused by shape later).
+  EXPECT_NO_THROW(test::read("name: a\nstates: [x]\nH: x\nJ: [[x, x], [x, x]]\ng: [[1]]\n"));
+}
+
+// Issue 6 (fuzzing): a value beyond CLN's floats made evalf throw
+// cln::runtime_exception, an internal error (tests/fuzz/spec/*_overflow.yaml).
+TEST(ReadSpec, Issue6ValuesTooLargeToEvaluate) {
+  const std::string head = "name: a\nstates: [x]\nH: x\nJ: [[0]]\ng: [[1]]\n";
+  EXPECT_EQ(test::error_of([&] { test::read(head + "parameters: {k: \"exp(exp(exp(100)))\"}\n"); }),
+            "t.yaml:6:17: error[bad_value]: the value of parameter 'k' is too large to evaluate "
+            "(at /parameters/k)");
+  EXPECT_EQ(test::error_of([&] { test::read(head + "design: {equilibrium: {x: \"exp(exp(exp(100)))\"}}\n"); }),
+            "t.yaml:6:27: error[bad_value]: the equilibrium value of 'x' is too large to evaluate "
+            "(at /design/equilibrium/x)");
+}
