@@ -1,5 +1,5 @@
-// LeakSanitizer suppressions built into every fuzz target, so that a plain
-// `fuzz_<target> INPUT` replay needs no LSAN_OPTIONS.
+// Sanitizer options built into every fuzz target, so that a plain
+// `fuzz_<target> INPUT` replay needs no LSAN_OPTIONS or ASAN_OPTIONS.
 //
 // - CLN allocates a few objects at start-up and never frees them (26 bytes
 //   on the first number made); it is built without frame pointers, so the
@@ -13,3 +13,8 @@ extern "C" const char* __lsan_default_suppressions() {
   return "leak:libcln.so\n"
          "leak:GiNaC::power::subs\n";
 }
+
+// CLN asks malloc for absurd sizes on values like exp(exp(exp(100))) and
+// turns the NULL into an exception the reader reports (error[bad_value]);
+// ASan must return NULL there too instead of aborting.
+extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1"; }
