@@ -65,6 +65,7 @@ Kinetic kinetic_matching(const model::Model& m) {
   GiNaC::matrix gp = left_annihilator(m.G);
   GiNaC::matrix E = gp.mul(inner);
   k.E = E;
+  k.p = p;
   // Coefficients of p_a p_b, read off without p: the matching expression is a
   // quadratic form in p, so each coefficient is built from the entries directly
   // (a normal form over all of p at once is far more expensive). The row's
@@ -151,29 +152,66 @@ Kinetic kinetic_matching(const model::Model& m) {
 }
 
 std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& substitution) {
-  GiNaC::lst eqs, vars;
-  for (const auto& a : k.alpha) vars.append(a);
+  // Gauss-Jordan elimination on [A | b] with the substitution, in the order of
+  // the alphas: the pivot columns are the first independent ones and the free
+  // alphas are 0 (the particular solution lsolve gives). Pivots are tested
+  // with zero_evidence (a nonzero is rejected numerically first) and the
+  // smallest nonzero entry of the column is taken.
+  const unsigned na = static_cast<unsigned>(k.alpha.size());
+  std::vector<std::vector<ex>> rows;
   for (unsigned r = 0; r < k.A.rows(); ++r) {
-    ex e = -k.b(r, 0).subs(substitution);
-    for (unsigned l = 0; l < k.alpha.size(); ++l) e += k.A(r, l).subs(substitution) * k.alpha[l];
-    e = GiNaC::normal(e).numer();
-    if (!e.is_zero()) eqs.append(e == 0);
+    std::vector<ex> row;
+    bool zero = true;
+    for (unsigned l = 0; l < na; ++l) {
+      row.push_back(GiNaC::normal(k.A(r, l).subs(substitution, GiNaC::subs_options::no_pattern)));
+      zero = zero && row.back().is_zero();
+    }
+    row.push_back(GiNaC::normal(k.b(r, 0).subs(substitution, GiNaC::subs_options::no_pattern)));
+    zero = zero && row.back().is_zero();
+    if (!zero) rows.push_back(std::move(row));
   }
-  if (eqs.nops() == 0) {
-    GiNaC::exmap zero;
-    for (const auto& a : k.alpha) zero[a] = 0;
-    return GiNaC::ex_to<GiNaC::matrix>(GiNaC::ex(k.J2).subs(zero));
+  GiNaC::exmap sol;
+  for (const auto& a : k.alpha) sol[a] = 0;
+  std::size_t rank = 0;
+  std::vector<unsigned> pivots;
+  for (unsigned c = 0; c < na && rank < rows.size(); ++c) {
+    int best = -1;
+    std::size_t best_size = 0;
+    for (std::size_t r = rank; r < rows.size(); ++r) {
+      if (rows[r][c].is_zero()) continue;
+      if (!expr::vanishes(rows[r][c])) {
+        const std::size_t sz = expr::tree_size(rows[r][c]);
+        if (best < 0 || sz < best_size) {
+          best = static_cast<int>(r);
+          best_size = sz;
+        }
+      } else {
+        rows[r][c] = 0;
+      }
+    }
+    if (best < 0) continue;
+    std::swap(rows[rank], rows[static_cast<std::size_t>(best)]);
+    const ex piv = rows[rank][c];
+    rows[rank][c] = 1;
+    for (unsigned j = c + 1; j <= na; ++j)
+      if (!rows[rank][j].is_zero()) rows[rank][j] = GiNaC::normal(rows[rank][j] / piv);
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (r == rank || rows[r][c].is_zero()) continue;
+      const ex f = rows[r][c];
+      rows[r][c] = 0;
+      for (unsigned j = c + 1; j <= na; ++j)
+        if (!rows[rank][j].is_zero()) rows[r][j] = GiNaC::normal(rows[r][j] - f * rows[rank][j]);
+    }
+    pivots.push_back(c);
+    ++rank;
   }
-  ex sol;
-  try {
-    sol = GiNaC::lsolve(eqs, vars);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (sol.nops() == 0) return std::nullopt;
-  GiNaC::exmap zero;
-  for (const auto& a : k.alpha) zero[a] = 0;
-  GiNaC::matrix J = GiNaC::ex_to<GiNaC::matrix>(GiNaC::ex(k.J2).subs(sol).subs(zero));
+  // Rows without a pivot must read 0 = 0.
+  for (std::size_t r = rank; r < rows.size(); ++r)
+    for (unsigned j = 0; j <= na; ++j)
+      if (!rows[r][j].is_zero() && !expr::vanishes(rows[r][j])) return std::nullopt;
+  // Pivot rows: alpha_c + sum_free (...) alpha_free = b, with the free alphas 0.
+  for (std::size_t r = 0; r < rank; ++r) sol[k.alpha[pivots[r]]] = rows[r][na];
+  GiNaC::matrix J = GiNaC::ex_to<GiNaC::matrix>(GiNaC::ex(k.J2).subs(sol, GiNaC::subs_options::no_pattern));
   for (unsigned i = 0; i < J.rows(); ++i)
     for (unsigned j = 0; j < J.cols(); ++j) J(i, j) = GiNaC::normal(J(i, j));
   return J;
@@ -193,9 +231,21 @@ bool kinetic_holds(const Kinetic& k, const GiNaC::exmap& substitution, const GiN
   } catch (const std::exception&) {
     return false;
   }
+  // E vanishes for all p iff its value and gradient at p = 0 and all its second
+  // derivatives in p do (then it is affine in p with value and slope 0); the
+  // pieces are free of p (E is a quadratic form) and much cheaper to normalize.
+  const auto& p = k.p;
+  GiNaC::exmap pzero;
+  for (const auto& s : p) pzero[s] = 0;
   for (unsigned r = 0; r < k.E.rows(); ++r) {
     ex e = k.E(r, 0).subs(substitution, GiNaC::subs_options::no_pattern).subs(alpha, GiNaC::subs_options::no_pattern);
-    if (!expr::vanishes(e)) return false;
+    if (!expr::vanishes(e.subs(pzero, GiNaC::subs_options::no_pattern))) return false;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+      const ex da = e.diff(p[a]);
+      if (!expr::vanishes(da.subs(pzero, GiNaC::subs_options::no_pattern))) return false;
+      for (std::size_t b = a; b < p.size(); ++b)
+        if (!expr::vanishes(da.diff(p[b]))) return false;
+    }
   }
   return true;
 }

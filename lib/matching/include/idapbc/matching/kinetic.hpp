@@ -23,6 +23,7 @@ struct Kinetic {
   std::vector<GiNaC::symbol> alpha;   // J_2 parameters
   GiNaC::matrix J2;                   // in terms of alpha and p
   GiNaC::matrix E;                    // G_perp {...}: must vanish for all p
+  std::vector<GiNaC::symbol> p;       // the momenta of E
 };
 
 // The kinetic-energy matching equations for M_d (possibly with unknowns).
