@@ -48,6 +48,7 @@ GiNaC::matrix Matrix::to_ginac() const {
 namespace {
 
 constexpr int kMaxNesting = 64;
+constexpr std::size_t kMaxCoordinates = 32;  // states, q or pde variables
 // Expression and name text read per spec. Without aliases it is at most the file
 // (1 MiB); a YAML alias repeats a node without repeating its text, so
 // [&r [x1, x1, ...], *r, *r, ...] asks for quadratically many parses.
@@ -246,6 +247,10 @@ class Reader {
     for (const auto& [name, where] : names(n, path, what))
       out.push_back(spec_.symbols.declare_symbol(name, kind, where));
     if (out.empty()) throw errors::bad_value(loc(n, path), fmt::format("'{}' must not be empty", what));
+    // Matrices are n x n and eliminations cubic in n: a bound keeps every stage finite.
+    if (kind != expr::NameKind::momentum && out.size() > kMaxCoordinates)
+      throw errors::bad_value(loc(n, path), fmt::format("'{}' has {} names; at most {} are supported", what,
+                                                        out.size(), kMaxCoordinates));
     return out;
   }
 
