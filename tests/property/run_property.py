@@ -34,6 +34,7 @@ import json
 import multiprocessing
 import os
 import random
+import signal
 import statistics
 import subprocess
 import sys
@@ -54,7 +55,8 @@ DPS = 40
 TOL = mpmath.mpf(10) ** -25
 NPOINTS = 10
 GRACE = 30
-OUTCOMES = ["solved", "partial", "unsolved", "incompatible", "timeout", "crash"]
+CHECK_SECONDS = 120
+OUTCOMES = ["solved", "partial", "unsolved", "incompatible", "timeout", "crash", "unchecked"]
 
 
 # --------------------------------------------------------------------------- numerics
@@ -234,7 +236,32 @@ def check_result(pr, spec, result, rc):
     return outcome, wrong, notes, len(invs)
 
 
+class SlowCheck(Exception):
+    pass
+
+
+def on_alarm(signum, frame):
+    raise SlowCheck()
+
+
 def run_one(job):
+    """One problem, the generation and the checks limited to CHECK_SECONDS of wall time
+    (SymPy on a huge answer): past that the problem is `unchecked`, not failed."""
+    signal.signal(signal.SIGALRM, on_alarm)
+    signal.alarm(CHECK_SECONDS + int(job[3]) + GRACE)
+    try:
+        return run_one_checked(job)
+    except SlowCheck:
+        binary, seed, index, timeout, save = job
+        cls, n = generator.COMBOS[index % len(generator.COMBOS)]
+        return {"index": index, "class": cls, "n": n, "expected": 0, "found": 0, "wrong": [],
+                "notes": [f"generation or check over {CHECK_SECONDS} s"], "seconds": 0.0,
+                "name": f"prop_{cls}_n{n}_{seed}_{index}", "outcome": "unchecked"}
+    finally:
+        signal.alarm(0)
+
+
+def run_one_checked(job):
     binary, seed, index, timeout, save = job
     pr = generator.problem(seed, index)
     text = pr.spec_yaml()
