@@ -245,8 +245,29 @@ def num_rank(rows_vals):
     if not normed:
         return 0
     m = mpmath.matrix(normed)
-    sv = mpmath.svd_c(m, compute_uv=False)
+    try:
+        sv = mpmath.svd_c(m, compute_uv=False)
+    except RuntimeError:  # mpmath's SVD sometimes does not converge: retry with more digits
+        try:
+            with mpmath.workdps(2 * mpmath.mp.dps):
+                sv = mpmath.svd_c(mpmath.matrix(normed), compute_uv=False)
+        except RuntimeError:
+            return gram_schmidt_rank(normed)
     return sum(1 for s in sv if abs(s) > RANK_TOL)
+
+
+def gram_schmidt_rank(rows):
+    """Rank of unit rows by modified Gram-Schmidt (fallback when the SVD fails)."""
+    basis = []
+    for r in rows:
+        v = list(r)
+        for b in basis:
+            c = sum(x * mpmath.conj(y) for x, y in zip(v, b))
+            v = [x - c * y for x, y in zip(v, b)]
+        nv = mpmath.sqrt(sum(abs(x) ** 2 for x in v))
+        if nv > RANK_TOL:
+            basis.append([x / nv for x in v])
+    return len(basis)
 
 
 def rank_at_points(fields, coords, free, pts, npts=3):
