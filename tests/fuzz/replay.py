@@ -27,6 +27,8 @@ import tempfile
 import time
 
 TIME_LIMIT = 5.0  # seconds per run
+if "ASAN_OPTIONS" in os.environ:  # a Debug build under AddressSanitizer is ~4x slower
+    TIME_LIMIT *= 4
 HARD_TIMEOUT = 30.0  # kill a hanging run after this long
 DIAGNOSTIC = re.compile(rb"\A[^\n]+:\d+:\d+: error\[[a-z_]+\]: [^\n]*\n\Z")
 
