@@ -4,6 +4,7 @@
 
 #include <array>
 #include <random>
+#include <stdexcept>
 #include <string_view>
 
 namespace idapbc::expr {
@@ -311,6 +312,29 @@ unsigned rank(const GiNaC::matrix& m) {
   for (unsigned i = 0; i < m.rows(); ++i)
     for (unsigned j = 0; j < m.cols(); ++j) n(i, j) = GiNaC::normal(m(i, j));
   return n.rank();
+}
+
+std::pair<GiNaC::ex, GiNaC::ex> divide_in(const GiNaC::ex& a, const GiNaC::ex& b,
+                                          const GiNaC::symbol& x) {
+  GiNaC::ex r = a.expand();
+  const GiNaC::ex d = b.expand();
+  if (d.is_zero()) throw std::invalid_argument("divide_in: division by zero");
+  if (!r.is_polynomial(x) || !d.is_polynomial(x))
+    throw std::invalid_argument("divide_in: not a polynomial in the variable");
+  const int db = d.degree(x);
+  const GiNaC::ex lead = d.coeff(x, db);
+  GiNaC::ex q = 0;
+  // Each step removes the leading term of r; the degree strictly falls, since the new
+  // leading coefficient is brought to its normal form (and so is 0 when it cancels).
+  for (int dr = r.degree(x); !r.is_zero() && dr >= db; dr = r.degree(x)) {
+    const GiNaC::ex t = GiNaC::normal(r.coeff(x, dr) / lead) * GiNaC::pow(x, dr - db);
+    q += t;
+    GiNaC::ex next = 0;
+    const GiNaC::ex diff = (r - t * d).expand();
+    for (int i = 0; i < dr; ++i) next += GiNaC::normal(diff.coeff(x, i)) * GiNaC::pow(x, i);
+    r = next;
+  }
+  return {q, r};
 }
 
 }  // namespace idapbc::expr

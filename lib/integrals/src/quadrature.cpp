@@ -74,7 +74,9 @@ std::optional<ex> rational(const ex& f, const symbol& x, int depth) {
   ex nd = GiNaC::normal(f).numer_denom();
   ex num = nd.op(0).expand(), den = nd.op(1).expand();
   if (!den.has(x) || !num.is_polynomial(x) || !den.is_polynomial(x)) return std::nullopt;
-  ex q = GiNaC::quo(num, den, x), r = GiNaC::rem(num, den, x);
+  // Over the field of the parameters: GiNaC::quo/rem would give up (a `fail` object) on a
+  // leading coefficient such as c^3.
+  const auto [q, r] = expr::divide_in(num, den, x);
   ex result = 0;
   if (!q.is_zero()) {
     auto iq = raw(q.expand(), x, depth + 1);

@@ -40,6 +40,21 @@ TEST(CleanRow, ZeroRowStaysZero) {
   for (auto& e : row) EXPECT_TRUE(e.is_zero());
 }
 
+TEST(DivideIn, ParametersInTheLeadingCoefficient) {
+  GiNaC::symbol x("x"), c("c"), d("d");
+  const GiNaC::ex a = GiNaC::pow(x, 3) + d * x, b = GiNaC::pow(1 + c * x, 2);
+  const auto [q, r] = expr::divide_in(a, b, x);
+  EXPECT_TRUE(expr::vanishes(q * b + r - a));
+  EXPECT_LT(r.degree(x), 2);
+  EXPECT_GE(q.degree(x), 1);
+  EXPECT_FALSE(GiNaC::is_a<GiNaC::fail>(q) || GiNaC::is_a<GiNaC::fail>(r));
+  // Exact division leaves no remainder; a lower degree leaves the dividend.
+  EXPECT_TRUE(expr::divide_in((x + c) * (x - d), x + c, x).second.is_zero());
+  EXPECT_TRUE(expr::vanishes(expr::divide_in(d, x + c, x).second - d));
+  EXPECT_THROW(expr::divide_in(x, 0, x), std::invalid_argument);
+  EXPECT_THROW(expr::divide_in(1 / x, x + 1, x), std::invalid_argument);
+}
+
 TEST(TexName, PaperSpelling) {
   EXPECT_EQ(expr::tex_name("x1"), "x_{1}");
   EXPECT_EQ(expr::tex_name("theta"), "\\theta");

@@ -31,7 +31,9 @@ TEST(Ansatz, TrigonometricAtoms) {
 TEST(Ansatz, ParticularWithParameters) {
   // k u_x + (x + y) u_y = x y has a polynomial solution for generic k.
   auto u = integrals::ansatz_particular({op({k, x + y})}, {x * y}, {x, y}, 3, Deadline());
-  if (u) EXPECT_TRUE(expr::vanishes(k * u->diff(x) + (x + y) * u->diff(y) - x * y)) << *u;
+  if (u) {
+    EXPECT_TRUE(expr::vanishes(k * u->diff(x) + (x + y) * u->diff(y) - x * y)) << *u;
+  }
   // u_x = x^2 at degree 3 must be found.
   auto v = integrals::ansatz_particular({op({1, 0})}, {x * x}, {x, y}, 3, Deadline());
   ASSERT_TRUE(v.has_value());

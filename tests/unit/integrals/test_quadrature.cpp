@@ -53,6 +53,14 @@ TEST(Quadrature, RationalFunctions) {
   expect_integrates(x * x * x / (x + 1));
 }
 
+// Partial fractions whose denominator has a symbolic leading coefficient (GiNaC's quo/rem
+// give up on these; found by the property test under LeakSanitizer).
+TEST(Quadrature, RationalFunctionsWithParameters) {
+  expect_integrates(GiNaC::pow(x, 3) / GiNaC::pow(1 + a * x, 3));
+  expect_integrates(x / (a * x * x + b));
+  expect_integrates((x * x + 1) / (a * x + b));
+}
+
 TEST(Quadrature, Substitution) {
   expect_integrates(2 * x * GiNaC::exp(x * x));
   expect_integrates(GiNaC::cos(x) / GiNaC::sin(x));

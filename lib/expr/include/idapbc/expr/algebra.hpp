@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace idapbc::expr {
@@ -63,6 +64,14 @@ unsigned rank(const GiNaC::matrix& m);
 // sin/cos/tan of sums of variables and of small integer multiples (|n| <= 4)
 // expanded into polynomials in sin/cos of the single variables; tan = sin/cos.
 GiNaC::ex expand_trig(const GiNaC::ex& e);
+
+// Quotient and remainder of polynomials in `x` whose coefficients are
+// rational functions of anything else (parameters, other variables):
+// a = q b + r with deg_x r < deg_x b.  GiNaC::quo/rem take polynomials over
+// the rationals only and return a `fail` object otherwise; this never does.
+// Throws std::invalid_argument if `b` is zero or either is no polynomial in x.
+std::pair<GiNaC::ex, GiNaC::ex> divide_in(const GiNaC::ex& a, const GiNaC::ex& b,
+                                          const GiNaC::symbol& x);
 
 // Calls of unknown (user) functions and their derivatives inside `e`.
 GiNaC::exset unknown_function_calls(const GiNaC::ex& e);
