@@ -8,6 +8,7 @@
 // M_d is positive definite at the equilibrium; the choice is reported.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "idapbc/expr/algebra.hpp"
@@ -50,6 +51,82 @@ GiNaC::matrix subs_matrix(const GiNaC::matrix& M, const GiNaC::exmap& s) {
 }
 
 // Replaces f(args) -> u and D[k](f)(args) -> d_k; nullopt if not first order.
+// True if the polynomial P is at most linear in the symbols `d`, jointly.
+bool linear_in(const ex& P, const std::vector<symbol>& d) {
+  symbol t("t");
+  GiNaC::exmap scale;
+  for (const auto& s : d) scale[s] = t * s;
+  return P.subs(scale, GiNaC::subs_options::no_pattern).expand().degree(t) <= 1;
+}
+
+// A kinetic-energy condition (a polynomial in q, the parameters, the unknown function's
+// value and derivatives) without the factors that are nonzero wherever M_d is admissible:
+// powers of det(M_d), which clearing the denominators of M_d^-1 brings in, and the content
+// (the gcd of the coefficients as a polynomial in the unknown's value and derivatives,
+// nonzero generically).  Much cheaper than a full factorization, which is the fallback when
+// the rest is not linear in the derivatives; from a factorization only the factors that
+// carry the unknown are kept, without multiplicity.
+ex essential_part(const ex& c, const ex& det) {
+  GiNaC::exmap repl;
+  ex P = c.to_polynomial(repl).expand();
+  std::vector<symbol> values, derivatives;  // temporary symbols standing for f(...), D[k](f)(...)
+  for (const auto& [s, v] : repl) {
+    if (expr::unknown_function_calls(v).empty()) continue;
+    (GiNaC::is_a<GiNaC::fderivative>(v) ? derivatives : values).push_back(GiNaC::ex_to<symbol>(s));
+  }
+  if (values.empty() && derivatives.empty()) return c;
+  std::vector<symbol> unknowns = values;
+  unknowns.insert(unknowns.end(), derivatives.begin(), derivatives.end());
+  auto has_unknown = [&](const ex& e) {
+    for (const auto& u : unknowns)
+      if (e.has(u)) return true;
+    return false;
+  };
+  // The content: the gcd of the coefficients of the monomials in the unknowns, smallest
+  // first (their gcd is small quickly, and then cheap).
+  auto without_content = [&](const ex& Q) {
+    GiNaC::exmap coeffs;
+    const ex terms = GiNaC::is_a<GiNaC::add>(Q) ? Q : GiNaC::lst{Q};
+    for (std::size_t i = 0; i < terms.nops(); ++i) {
+      const ex t = terms.op(i);
+      ex mono = 1, rest = 1;
+      const ex factors = GiNaC::is_a<GiNaC::mul>(t) ? t : GiNaC::lst{t};
+      for (std::size_t j = 0; j < factors.nops(); ++j)
+        (has_unknown(factors.op(j)) ? mono : rest) *= factors.op(j);
+      coeffs[mono] += rest;
+    }
+    std::vector<ex> cs;
+    for (const auto& [m, k] : coeffs)
+      if (!k.is_zero()) cs.push_back(k);
+    std::sort(cs.begin(), cs.end(),
+              [](const ex& a, const ex& b) { return expr::tree_size(a) < expr::tree_size(b); });
+    ex g = 0;
+    for (const auto& k : cs) {
+      g = g.is_zero() ? k : GiNaC::gcd(g, k);
+      if (GiNaC::is_a<GiNaC::numeric>(g)) return Q;
+    }
+    ex q;
+    return !g.is_zero() && GiNaC::divide(Q, g, q) ? q.expand() : Q;
+  };
+  // Powers of det(M_d)'s part that carries the unknowns, then the content.
+  const ex D = without_content(det.to_polynomial(repl).expand());
+  ex q;
+  if (has_unknown(D) && GiNaC::is_a<GiNaC::add>(D))
+    for (int k = 0; k < 16 && GiNaC::divide(P, D, q); ++k) P = q.expand();
+  P = without_content(P);
+  if (!linear_in(P, derivatives)) {
+    const ex f = GiNaC::factor(P);
+    ex keep = 1;
+    const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
+    for (std::size_t i = 0; i < fs.nops(); ++i) {
+      const ex b = GiNaC::is_a<GiNaC::power>(fs.op(i)) ? fs.op(i).op(0) : fs.op(i);
+      if (has_unknown(b)) keep *= b;
+    }
+    P = keep;
+  }
+  return P.subs(repl, GiNaC::subs_options::no_pattern).expand();
+}
+
 std::optional<ex> to_symbols(const ex& c, const ex& call, const symbol& u, const std::vector<symbol>& d) {
   GiNaC::exmap rep;
   bool ok = true;
@@ -84,22 +161,9 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
   const model::Model& m0 = out.pfaffian.matching.model;
   Kinetic kin;
   matching::Kinetic km = matching::kinetic_matching(m0);
-  // Keep the factors that carry the unknowns (the rest are nonzero multipliers generically).
-  for (auto& c : km.conditions) {
-    GiNaC::exmap repl;
-    ex f = GiNaC::factor(c.to_polynomial(repl)).subs(repl, GiNaC::subs_options::no_pattern);
-    if (!GiNaC::is_a<GiNaC::mul>(f) && !GiNaC::is_a<GiNaC::power>(f)) continue;
-    ex keep = 1;
-    auto take = [&](const ex& t) {
-      ex b = GiNaC::is_a<GiNaC::power>(t) ? t.op(0) : t;
-      if (!expr::unknown_function_calls(b).empty()) keep *= b;
-    };
-    if (GiNaC::is_a<GiNaC::mul>(f))
-      for (std::size_t i = 0; i < f.nops(); ++i) take(f.op(i));
-    else
-      take(f);
-    if (keep != 1) c = keep.expand();
-  }
+  // Only the factors that can vanish on an admissible M_d (see essential_part).
+  const ex det_Md = GiNaC::normal(m0.M_d.determinant()).numer();
+  for (auto& c : km.conditions) c = essential_part(c, det_Md);
   kin.conditions = km.conditions;
 
   GiNaC::exset calls;
@@ -199,6 +263,9 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
         family = std::make_pair(A, B);
         break;
       }
+      // A linear PDE (the conditions free of f itself): f = Phi(invariants) + particular, of
+      // which Phi = C is a family.
+      if (!family && !ks.implicit && !ks.multiplier && ks.particular) family = std::make_pair(ex(1), -*ks.particular);
       // Any invariant linear in f gives a family of solutions (checked below by substitution),
       // whether or not all invariants were found.
       if (!family) {
