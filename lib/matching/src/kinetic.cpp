@@ -12,12 +12,6 @@ namespace {
 
 using GiNaC::ex;
 
-GiNaC::matrix grad(const ex& f, const std::vector<GiNaC::symbol>& q) {
-  GiNaC::matrix g(static_cast<unsigned>(q.size()), 1);
-  for (unsigned i = 0; i < q.size(); ++i) g(i, 0) = f.diff(q[i]);
-  return g;
-}
-
 ex quadratic(const GiNaC::matrix& W, const std::vector<GiNaC::symbol>& p) {
   ex s = 0;
   for (unsigned i = 0; i < p.size(); ++i)
@@ -25,22 +19,30 @@ ex quadratic(const GiNaC::matrix& W, const std::vector<GiNaC::symbol>& p) {
   return s;
 }
 
-GiNaC::matrix normal_matrix(const GiNaC::matrix& m) {
-  GiNaC::matrix r(m.rows(), m.cols());
-  for (unsigned i = 0; i < m.rows(); ++i)
-    for (unsigned j = 0; j < m.cols(); ++j) r(i, j) = GiNaC::normal(m(i, j));
-  return r;
-}
-
 }  // namespace
 
 Kinetic kinetic_matching(const model::Model& m) {
+  // With p = M_d p~ (M_d is nonsingular wherever it is admissible), E vanishes for all p iff
+  //   E~(p~) = G_perp { -(B p~)' dM/dq_i (B p~) + M_d M^-1 [p~' dM_d/dq_j p~]_j
+  //                     + 2 J_2(M_d p~) p~ } = 0  for all p~,   B = M^-1 M_d = (M_d M^-1)',
+  // since d/dq(p' X^-1 p) = -p' X^-1 dX/dq X^-1 p.  No inverse of M_d (which carries the
+  // unknowns) is ever formed, so the coefficients stay polynomial in its entries.
   Kinetic k;
   const auto& q = m.coordinates;
-  const auto& p = m.spec.p;
+  const auto& p = m.spec.p;  // standing for p~ from here on
   const unsigned n = static_cast<unsigned>(q.size());
-  GiNaC::matrix Minv = normal_matrix(m.M.inverse());
-  GiNaC::matrix Mdinv = normal_matrix(m.M_d.inverse());
+  const GiNaC::matrix B = m.Md_Minv.transpose();
+  std::vector<GiNaC::matrix> BdMB, dMd;  // B' dM/dq_i B and dM_d/dq_i
+  for (unsigned i = 0; i < n; ++i) {
+    GiNaC::matrix dM(n, n), dX(n, n);
+    for (unsigned a = 0; a < n; ++a)
+      for (unsigned b = 0; b < n; ++b) {
+        dM(a, b) = m.M(a, b).diff(q[i]);
+        dX(a, b) = m.M_d(a, b).diff(q[i]);
+      }
+    BdMB.push_back(B.transpose().mul(dM).mul(B));
+    dMd.push_back(dX);
+  }
   // J_2 skew, linear in p.
   k.J2 = GiNaC::matrix(n, n);
   // alpha index -> (i, j, l): J2(i, j) = -J2(j, i) has the term alpha p_l.
@@ -57,20 +59,24 @@ Kinetic kinetic_matching(const model::Model& m) {
       k.J2(i, j) = e;
       k.J2(j, i) = -e;
     }
+  const GiNaC::matrix gp = left_annihilator(m.G);
+  // The J_2-free part of E~, kept for the verification (kinetic_holds).
   GiNaC::matrix pv(n, 1);
   for (unsigned i = 0; i < n; ++i) pv(i, 0) = p[i];
-  GiNaC::matrix inner = grad(quadratic(Minv, p), q)
-                            .sub(m.Md_Minv.mul(grad(quadratic(Mdinv, p), q)))
-                            .add(k.J2.mul(Mdinv).mul(pv).mul_scalar(2));
-  GiNaC::matrix gp = left_annihilator(m.G);
-  GiNaC::matrix E = gp.mul(inner);
-  k.E = E;
+  GiNaC::matrix inner0(n, 1);
+  for (unsigned i = 0; i < n; ++i) {
+    ex t = -quadratic(BdMB[i], p);
+    for (unsigned j = 0; j < n; ++j)
+      if (!m.Md_Minv(i, j).is_zero()) t += m.Md_Minv(i, j) * quadratic(dMd[j], p);
+    inner0(i, 0) = t;
+  }
+  k.E = gp.mul(inner0);
+  k.G_perp = gp;
+  k.M_d = m.M_d;
   k.p = p;
-  // Coefficients of p_a p_b, read off without p: the matching expression is a
-  // quadratic form in p, so each coefficient is built from the entries directly
-  // (a normal form over all of p at once is far more expensive). The row's
-  // equations are cleared of the common denominator (the lcm of the
-  // coefficients' denominators, that of the whole row's normal form).
+  // Coefficients of p~_a p~_b, read off the entries directly (a normal form over all of p~
+  // at once is far more expensive). The row's equations are cleared of the common
+  // denominator (the lcm of the coefficients' denominators).
   const unsigned na = static_cast<unsigned>(k.alpha.size());
   struct Coef {
     std::vector<ex> A;  // per alpha
@@ -78,32 +84,29 @@ Kinetic kinetic_matching(const model::Model& m) {
   };
   std::vector<std::vector<ex>> eqA;
   std::vector<ex> eqb;
-  for (unsigned r = 0; r < E.rows(); ++r) {
+  for (unsigned r = 0; r < gp.rows(); ++r) {
     std::vector<Coef> cs;
     for (unsigned a = 0; a < n; ++a)
       for (unsigned b = a; b < n; ++b) {
         Coef c;
-        // grad(p' W p) -> coefficient of p_a p_b: d/dq (W_ab + W_ba), or W_aa.
-        auto quad_coef = [&](const GiNaC::matrix& W, unsigned i) {
-          ex w = a == b ? W(a, a) : W(a, b) + W(b, a);
-          return w.diff(q[i]);
-        };
+        // p~' W p~ -> coefficient of p~_a p~_b: W_ab + W_ba, or W_aa.
+        auto w = [&](const GiNaC::matrix& W) { return a == b ? W(a, a) : W(a, b) + W(b, a); };
         ex rest = 0;
         for (unsigned i = 0; i < n; ++i) {
           if (gp(r, i).is_zero()) continue;
-          ex t = quad_coef(Minv, i);
+          ex t = -w(BdMB[i]);
           for (unsigned j = 0; j < n; ++j)
-            if (!m.Md_Minv(i, j).is_zero()) t -= m.Md_Minv(i, j) * quad_coef(Mdinv, j);
+            if (!m.Md_Minv(i, j).is_zero()) t += m.Md_Minv(i, j) * w(dMd[j]);
           rest += gp(r, i) * t;
         }
         c.rest = GiNaC::normal(rest);
-        // 2 J2 Mdinv p: alpha (i, j, l) puts alpha p_l (Mdinv p)_j in row i and
-        // -alpha p_l (Mdinv p)_i in row j; p_l (Mdinv p)_x has the coefficient
-        // [l = a] Mdinv_xb + [a != b][l = b] Mdinv_xa at p_a p_b.
+        // 2 J2(M_d p~) p~: alpha (i, j, l) puts alpha (M_d p~)_l p~_j in row i and
+        // -alpha (M_d p~)_l p~_i in row j; (M_d p~)_l p~_x has the coefficient
+        // [x = b] M_d(l, a) + [a != b][x = a] M_d(l, b) at p~_a p~_b.
         auto pm = [&](unsigned x, unsigned l) {
           ex v = 0;
-          if (l == a) v += Mdinv(x, b);
-          if (a != b && l == b) v += Mdinv(x, a);
+          if (x == b) v += m.M_d(l, a);
+          if (a != b && x == a) v += m.M_d(l, b);
           return v;
         };
         for (unsigned idx = 0; idx < na; ++idx) {
@@ -218,27 +221,28 @@ std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& subs
 }
 
 bool kinetic_holds(const Kinetic& k, const GiNaC::exmap& substitution, const GiNaC::matrix& J) {
-  // E is linear in alpha through J2: read the alphas off J's coefficients of p.
-  GiNaC::exmap alpha;
-  try {
-    // J2(i,j) = sum_l alpha p_l: match coefficients of each p_l.
-    for (unsigned i = 0, idx = 0; i < J.rows(); ++i)
-      for (unsigned j = i + 1; j < J.cols(); ++j)
-        for (unsigned l = 0; l < J.rows(); ++l, ++idx) {
-          ex pl = k.J2(i, j).coeff(k.alpha[idx], 1);
-          alpha[k.alpha[idx]] = GiNaC::normal(J(i, j).expand().coeff(pl, 1));
-        }
-  } catch (const std::exception&) {
-    return false;
-  }
-  // E vanishes for all p iff its value and gradient at p = 0 and all its second
-  // derivatives in p do (then it is affine in p with value and slope 0); the
-  // pieces are free of p (E is a quadratic form) and much cheaper to normalize.
+  // E~ = E0 + 2 G_perp J(M_d p~) p~ (see kinetic_matching) with the substitution.
   const auto& p = k.p;
+  const unsigned n = static_cast<unsigned>(p.size());
+  GiNaC::exmap to_tilde;  // p_l -> (M_d p~)_l
+  for (unsigned l = 0; l < n; ++l) {
+    ex v = 0;
+    for (unsigned c = 0; c < n; ++c) v += k.M_d(l, c).subs(substitution, GiNaC::subs_options::no_pattern) * p[c];
+    to_tilde[p[l]] = v;
+  }
+  GiNaC::matrix Jp(n, n), pv(n, 1);
+  for (unsigned i = 0; i < n; ++i) {
+    pv(i, 0) = p[i];
+    for (unsigned j = 0; j < n; ++j) Jp(i, j) = J(i, j).subs(to_tilde, GiNaC::subs_options::no_pattern);
+  }
+  const GiNaC::matrix E2 = k.G_perp.mul(Jp).mul(pv).mul_scalar(2);
+  // E~ vanishes for all p~ iff its value and gradient at p~ = 0 and all its second
+  // derivatives in p~ do (then it is affine in p~ with value and slope 0); the pieces are
+  // free of p~ (E~ is a quadratic form) and much cheaper to normalize.
   GiNaC::exmap pzero;
   for (const auto& s : p) pzero[s] = 0;
   for (unsigned r = 0; r < k.E.rows(); ++r) {
-    ex e = k.E(r, 0).subs(substitution, GiNaC::subs_options::no_pattern).subs(alpha, GiNaC::subs_options::no_pattern);
+    const ex e = k.E(r, 0).subs(substitution, GiNaC::subs_options::no_pattern) + E2(r, 0);
     if (!expr::vanishes(e.subs(pzero, GiNaC::subs_options::no_pattern))) return false;
     for (std::size_t a = 0; a < p.size(); ++a) {
       const ex da = e.diff(p[a]);

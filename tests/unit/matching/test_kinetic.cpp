@@ -354,7 +354,8 @@ TEST(Kinetic, PendubotLikeArmEquivalentL2SameAnswer) {
   EXPECT_LT(r.s.milliseconds, 30000);
 }
 
-// Enable when kinetic_matching is fast (or time-limited) on physical parameters.
+// Passes (in p~ = M_d^-1 p, 2026-12-14), but takes ~10 s: the zero tests of kinetic_holds
+// on large rational coefficients. Enable when those are faster.
 TEST(Kinetic, DISABLED_PendubotLikeArmPhysicalParameters) {
   auto r = run(kArmPhysical);
   ASSERT_TRUE(r.s.kinetic);

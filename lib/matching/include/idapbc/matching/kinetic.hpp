@@ -1,8 +1,9 @@
 // Kinetic-energy matching of underactuated mechanical systems (the paper's
 // eq. 4a; Acosta, Ortega, Astolfi, Mahindrakar, IEEE TAC 2005):
 //   G_perp { grad_q(p' M^-1 p) - M_d M^-1 grad_q(p' M_d^-1 p) + 2 J_2 M_d^-1 p } = 0  for all p,
-// with J_2 skew-symmetric and linear in p, J_2[i][j] = sum_l alpha_ijl(q) p_l. The
-// coefficients of the monomials p_a p_b give linear equations A alpha = b; the
+// with J_2 skew-symmetric and linear in p, J_2[i][j] = sum_l alpha_ijl(q) p_l. It is
+// written in p~ = M_d^-1 p, which needs no inverse of M_d (see kinetic.cpp). The
+// coefficients of the monomials p~_a p~_b give linear equations A alpha = b; the
 // rows w of the left null space of A give the conditions w b = 0, free of
 // J_2: first-order PDEs in the unknown entries of M_d.
 #pragma once
@@ -22,8 +23,10 @@ struct Kinetic {
   GiNaC::matrix b;
   std::vector<GiNaC::symbol> alpha;   // J_2 parameters
   GiNaC::matrix J2;                   // in terms of alpha and p
-  GiNaC::matrix E;                    // G_perp {...}: must vanish for all p
-  std::vector<GiNaC::symbol> p;       // the momenta of E
+  GiNaC::matrix E;                    // the J_2-free part of G_perp {...} in p~
+  GiNaC::matrix G_perp;
+  GiNaC::matrix M_d;
+  std::vector<GiNaC::symbol> p;       // p~ = M_d^-1 p in E; p in J2
 };
 
 // The kinetic-energy matching equations for M_d (possibly with unknowns).
