@@ -5,6 +5,7 @@
 #include <random>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/integrals/multipliers.hpp"
 #include "idapbc/integrals/ode.hpp"
 
 namespace idapbc::integrals {
@@ -229,22 +230,33 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
                                        const Deadline& deadline) {
   Collector col(ops, x, wanted);
   if (wanted == 0) return {};
+  // A stage that GiNaC gives up inside (it throws on some inputs, such as a heuristic gcd on
+  // a term order that depends on the run) contributes nothing; the next one is tried.
+  auto attempt = [](auto&& stage) {
+    try {
+      stage();
+    } catch (const Timeout&) {
+      throw;
+    } catch (const std::exception&) {
+    }
+  };
   // 1-2. Zero coefficients and closed pairs, field by field.
   std::vector<std::vector<Invariant>> per_op;
   for (const auto& op : ops) {
-    per_op.push_back(pair_integrals(op, x, deadline));
-    for (const auto& inv : per_op.back()) col.offer(inv.value, inv.method, inv.multipliers);
+    per_op.emplace_back();
+    attempt([&] { per_op.back() = pair_integrals(op, x, deadline); });
+    for (const auto& inv : per_op.back()) attempt([&] { col.offer(inv.value, inv.method, inv.multipliers); });
     if (col.done()) return col.found();
   }
   // 3. Constant coefficients after a complete set of one field.
-  for (std::size_t a = 0; a < ops.size() && ops.size() > 1; ++a) {
+  for (std::size_t a = 0; a < ops.size() && ops.size() > 1 && !col.done(); ++a) attempt([&] {
     std::vector<ex> psi;
     for (const auto& inv : per_op[a]) {
       std::vector<ex> t = psi;
       t.push_back(inv.value);
       if (jacobian_rank(t, x) == t.size()) psi.push_back(inv.value);
     }
-    if (psi.size() + 1 < x.size()) continue;
+    if (psi.size() + 1 < x.size()) return;
     // C(b, k) = X_b psi_k, all constant?
     std::vector<std::vector<ex>> C;
     bool constant = true;
@@ -259,7 +271,7 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
       }
       C.push_back(row);
     }
-    if (!constant) continue;
+    if (!constant) return;
     GiNaC::matrix M(static_cast<unsigned>(C.size()), static_cast<unsigned>(psi.size()));
     for (unsigned r = 0; r < C.size(); ++r)
       for (unsigned k = 0; k < psi.size(); ++k) M(r, k) = C[r][k];
@@ -276,7 +288,7 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
       eqs.append(e == 0);
     }
     ex sol = GiNaC::lsolve(eqs, vars);
-    if (sol.nops() == 0) continue;
+    if (sol.nops() == 0) return;
     ex combo = 0;
     for (std::size_t k = 0; k < psi.size(); ++k) combo += v[k] * psi[k];
     combo = combo.subs(sol);
@@ -286,15 +298,27 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
       for (const auto& g : v) pick[g] = g == f ? 1 : 0;
       col.offer(GiNaC::normal(combo.subs(pick)), "reduction to constant coefficients");
     }
-    if (col.done()) return col.found();
-  }
+  });
+  if (col.done()) return col.found();
   // 4. Undetermined coefficients.
   for (int d = 1; d <= 4 && !col.done(); ++d) {
     deadline.check();
-    for (const auto& phi : ansatz_invariants(ops, x, d, deadline)) {
-      col.offer(phi, "undetermined coefficients, degree " + std::to_string(d));
-      if (col.done()) break;
-    }
+    attempt([&] {
+      for (const auto& phi : ansatz_invariants(ops, x, d, deadline)) {
+        col.offer(phi, "undetermined coefficients, degree " + std::to_string(d));
+        if (col.done()) break;
+      }
+    });
+  }
+  // 5. Multiplier combinations (logarithmic, or integrable by the staged method).
+  for (const auto& op : ops) {
+    if (col.done()) break;
+    attempt([&] {
+      for (const auto& r : multiplier_invariants(op, x, deadline)) {
+        col.offer(r.value, "multipliers (" + r.method + ")", r.multipliers);
+        if (col.done()) break;
+      }
+    });
   }
   return col.found();
 }

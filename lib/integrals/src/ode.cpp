@@ -58,6 +58,57 @@ std::optional<ex> linear(const ex& F, const symbol& x, const symbol& y) {
   return y * mu - *ib;
 }
 
+// t = c y^k with c free of y: k (a number), else nullopt.
+std::optional<GiNaC::numeric> power_of(const ex& t, const symbol& y) {
+  if (!t.has(y)) return GiNaC::numeric(0);
+  if (t == y) return GiNaC::numeric(1);
+  if (GiNaC::is_a<GiNaC::power>(t) && t.op(0) == y && GiNaC::is_a<GiNaC::numeric>(t.op(1)))
+    return GiNaC::ex_to<GiNaC::numeric>(t.op(1));
+  if (!GiNaC::is_a<GiNaC::mul>(t)) return std::nullopt;
+  GiNaC::numeric k = 0;
+  for (std::size_t i = 0; i < t.nops(); ++i) {
+    auto e = power_of(t.op(i), y);
+    if (!e) return std::nullopt;
+    k += *e;
+  }
+  return k;
+}
+
+// Bernoulli: F = a(x) y + b(x) y^n, n != 0, 1. v = y^(1-n) solves the linear
+// v' = (1-n)(a v + b): phi = y^(1-n) mu - (1-n) int b mu dx, mu = exp(-(1-n) int a dx).
+std::optional<ex> bernoulli(const ex& F, const symbol& x, const symbol& y) {
+  const ex Fe = GiNaC::normal(F).expand();
+  const ex terms = GiNaC::is_a<GiNaC::add>(Fe) ? Fe : GiNaC::lst{Fe};
+  ex a = 0, b = 0;
+  std::optional<GiNaC::numeric> n;
+  for (std::size_t i = 0; i < terms.nops(); ++i) {
+    const ex& t = terms.op(i);
+    auto k = power_of(t, y);
+    if (!k || k->is_zero()) return std::nullopt;
+    if (*k == 1) {
+      a += t / y;
+    } else {
+      if (n && *n != *k) return std::nullopt;
+      n = *k;
+      b += t / GiNaC::pow(y, *k);
+    }
+  }
+  if (!n) return std::nullopt;
+  const ex m = 1 - *n;
+  ex mu = 1;
+  if (!a.is_zero()) {
+    auto ia = integrate(GiNaC::normal(a), x);
+    if (!ia) return std::nullopt;
+    mu = expr::exp_of(-m * *ia);
+  }
+  auto ib = integrate(GiNaC::normal(m * b * mu), x);
+  if (!ib) {
+    ib = integrate((m * b * mu).expand(), x);
+    if (!ib) return std::nullopt;
+  }
+  return GiNaC::pow(y, m) * mu - *ib;
+}
+
 // M dx + N dy = 0 exact: phi = int M dx + int (N - d/dy int M dx) dy.
 std::optional<ex> exact(const ex& M, const ex& N, const symbol& x, const symbol& y) {
   if (!expr::vanishes(M.diff(y) - N.diff(x))) return std::nullopt;
@@ -121,6 +172,8 @@ std::optional<OdeIntegral> ode_first_integral(const GiNaC::ex& Px, const GiNaC::
         {"separable", [&] { return separable(F, x, y); }},
         {"linear", [&] { return linear(F, x, y); }},
         {"linear", [&] { return linear(GiNaC::normal(1 / F), y, x); }},
+        {"Bernoulli", [&] { return bernoulli(F, x, y); }},
+        {"Bernoulli", [&] { return bernoulli(GiNaC::normal(1 / F), y, x); }},
         {"exact", [&] { return exact(M, N, x, y); }},
         {"integrating factor", [&] { return integrating_factor(M, N, x, y); }},
         {"homogeneous", [&] { return homogeneous(F, x, y); }},

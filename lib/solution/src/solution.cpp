@@ -226,16 +226,31 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
   for (const auto& r : chk.rhs)
     if (!expr::vanishes(r)) homogeneous = false;
   if (homogeneous) return std::make_pair(ex(0), std::string("homogeneous equations"));
-  if (auto d = direct_particular(chk)) return d;
+  using Found = std::optional<std::pair<ex, std::string>>;
+  // A method that GiNaC gives up inside (it throws on some inputs, such as a heuristic gcd
+  // on a term order that depends on the run) has found nothing; the next one is tried.
+  auto attempt = [](auto&& method) -> Found {
+    try {
+      return method();
+    } catch (const Timeout&) {
+      throw;
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  };
+  if (auto d = attempt([&] { return direct_particular(chk); })) return d;
   // Angles through sin/cos only first (a smaller basis), then with polynomial terms too.
   for (bool angles_polynomial : {false, true})
     for (int deg = 1; deg <= 4; ++deg) {
       deadline.check();
-      auto u = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, angles_polynomial);
-      if (u && chk.holds(*u, false))
-        return std::make_pair(*u, "undetermined coefficients, degree " + std::to_string(deg));
+      auto u = attempt([&]() -> Found {
+        auto v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, angles_polynomial);
+        if (v && chk.holds(*v, false)) return std::make_pair(*v, "undetermined coefficients, degree " + std::to_string(deg));
+        return std::nullopt;
+      });
+      if (u) return u;
     }
-  if (auto d = reduced_particular(chk, inv)) return d;
+  if (auto d = attempt([&] { return reduced_particular(chk, inv); })) return d;
   return std::nullopt;
 }
 

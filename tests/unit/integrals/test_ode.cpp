@@ -20,13 +20,24 @@ TEST(Ode, Separable) { expect_integral(x, -y, "separable"); }
 TEST(Ode, SeparableWithFunctions) { expect_integral(GiNaC::cos(y), x * GiNaC::sin(x), "separable"); }
 TEST(Ode, Linear) { expect_integral(ex(1), c * y + x, "linear"); }
 TEST(Ode, LinearInX) { expect_integral(x + y * y, ex(1), "linear"); }
+TEST(Ode, Bernoulli) {
+  // y' = y + x y^3: no integrating factor of one variable, not homogeneous.
+  expect_integral(ex(1), y + x * GiNaC::pow(y, 3), "Bernoulli");
+  // y' = y/x + y^(1/2) (n = 1/2).
+  expect_integral(x, y + x * x * GiNaC::sqrt(y), "Bernoulli");
+}
+TEST(Ode, BernoulliInX) { expect_integral(x + x * x * x * y, ex(1), "Bernoulli"); }
 TEST(Ode, Exact) {
   // (2xy + 1) dy + y^2 dx... Px dy - Py dx = 0 with M = -Py = y^2 + 2x, N = Px = 2xy + 1
   expect_integral(2 * x * y + 1, -(y * y + 2 * x), "exact");
 }
 TEST(Ode, IntegratingFactorOfOneVariable) {
-  // y dx + (x^2 y - x) dy = 0 has mu = 1/x^2.
-  expect_integral(x * x * y - x, -y, "integrating factor");
+  // (3 x y + y^2) dx + (x^2 + x y) dy = 0 has mu = x (and is no Bernoulli equation).
+  expect_integral(x * x + x * y, -(3 * x * y + y * y), "integrating factor");
+}
+TEST(Ode, BernoulliBeforeIntegratingFactor) {
+  // y dx + (x^2 y - x) dy = 0 (mu = 1/x^2) is x' = x/y - x^2, Bernoulli in x.
+  expect_integral(x * x * y - x, -y, "Bernoulli");
 }
 TEST(Ode, Homogeneous) { expect_integral(x - y, x + y, "homogeneous"); }
 TEST(Ode, ZeroCoefficient) {

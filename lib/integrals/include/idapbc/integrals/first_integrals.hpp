@@ -7,7 +7,8 @@
 //   3. reduction to constant coefficients: with a complete set psi of one
 //      X_a, if every X_b psi_k is constant, the invariants of the others
 //      are the linear combinations in the null space;
-//   4. undetermined coefficients (ansatz.hpp), degree raised step by step.
+//   4. undetermined coefficients (ansatz.hpp), degree raised step by step;
+//   5. multiplier combinations: exact or integrable Pfaffian forms (multipliers.hpp).
 // Only functionally independent ones are kept (Jacobian rank at random points).
 #pragma once
 
