@@ -478,7 +478,9 @@ def check_solution_entry(rep, sol, pdes, parser, all_params, pts, rng, npoints,
         gen = sol.get("general")
         if gen and sol.get("status") in ("solved", "partial"):
             lam, _ = concrete_phi(len(invs), rng)
-            extra = {"Phi": sp.Function("Phi"), "C": parser.symbol("C__const")}
+            extra = {"Phi": sp.Function("Phi")}
+            if "C" not in parser.syms:  # an arbitrary constant, unless the spec names a C
+                extra["C"] = parser.symbol("C__const")
             text = gen
             m = re.match(rf"^\s*{re.escape(unk)}\s*=(?!=)", text)
             if m:

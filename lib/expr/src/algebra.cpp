@@ -108,12 +108,15 @@ class RandomValues {
     n_ = norm(e);
     collect(n_, symbols_, calls_);
   }
-  // The value at the next point; throws at a pole.
+  // The value at the next point; throws at a pole. The point's coordinates are floating
+  // numbers of the current precision (Digits), so that the whole evaluation is in floating
+  // arithmetic: exact rationals substituted into a large expression make numbers of
+  // thousands of digits before evalf (90 % of a controller check, once).
   GiNaC::ex next() {
     GiNaC::exmap point;
-    for (const auto& s : symbols_) point[s] = GiNaC::numeric(pick_(rng_), 1000);
+    for (const auto& s : symbols_) point[s] = GiNaC::numeric(pick_(rng_), 1000).evalf();
     GiNaC::exmap at_calls;  // calls first: subs() substitutes inside arguments before matching
-    for (const auto& c : calls_) at_calls[c] = GiNaC::numeric(pick_(rng_), 1000);
+    for (const auto& c : calls_) at_calls[c] = GiNaC::numeric(pick_(rng_), 1000).evalf();
     return GiNaC::evalf(n_.subs(at_calls, GiNaC::subs_options::no_pattern)
                             .subs(point, GiNaC::subs_options::no_pattern));
   }

@@ -226,7 +226,7 @@ std::optional<ex> raw(const ex& f, const symbol& x, int depth) {
   }
   if (auto b = by_parts(f, x, depth)) return b;
   if (GiNaC::is_a<GiNaC::mul>(f) || GiNaC::is_a<GiNaC::power>(f)) {
-    ex ex_f = f.expand();
+    ex ex_f = expr::merge_exp(f.expand());  // exp(a)^-1 from the expansion: exp(-a)
     if (GiNaC::is_a<GiNaC::add>(ex_f)) {
       if (auto r = raw(ex_f, x, depth + 1)) return r;
     }

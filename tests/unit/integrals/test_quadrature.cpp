@@ -61,6 +61,14 @@ TEST(Quadrature, RationalFunctionsWithParameters) {
   expect_integrates((x * x + 1) / (a * x + b));
 }
 
+// A quotient by an exponential, as normal forms write it (found by the property test: the
+// expanded terms carried exp(a)^-1).
+TEST(Quadrature, QuotientsByExponentials) {
+  const ex e = GiNaC::exp(3 * x / 2);
+  expect_integrates((-4 * e * (a - x) - 3) / (2 * e));
+  expect_integrates((x * GiNaC::exp(x) + 1) / GiNaC::exp(2 * x));
+}
+
 TEST(Quadrature, Substitution) {
   expect_integrates(2 * x * GiNaC::exp(x * x));
   expect_integrates(GiNaC::cos(x) / GiNaC::sin(x));
