@@ -3,6 +3,7 @@
 #include "idapbc/expr/print.hpp"
 
 #include <array>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string_view>
@@ -222,7 +223,30 @@ GiNaC::ex merge_exp(const GiNaC::ex& e) {
   return m(e);
 }
 
-GiNaC::ex exp_of(const GiNaC::ex& arg) {
+namespace {
+GiNaC::ex exp_of_impl(const GiNaC::ex& arg, bool symbolic_);
+}
+
+GiNaC::ex exp_of(const GiNaC::ex& arg) { return exp_of_impl(arg, false); }
+
+namespace {
+struct ExpToPower : GiNaC::map_function {
+  GiNaC::ex operator()(const GiNaC::ex& e) override {
+    const GiNaC::ex m = e.map(*this);
+    if (GiNaC::is_a<GiNaC::function>(m) && GiNaC::ex_to<GiNaC::function>(m).get_name() == "exp")
+      return exp_of_impl(m.op(0), true);
+    return m;
+  }
+};
+}  // namespace
+
+GiNaC::ex exp_to_power(const GiNaC::ex& e) {
+  ExpToPower m;
+  return merge_powers(m(e));
+}
+
+namespace {
+GiNaC::ex exp_of_impl(const GiNaC::ex& arg, bool symbolic_) {
   GiNaC::ex a = arg.expand();
   GiNaC::ex rest = 0, factor = 1;
   auto one = [&](const GiNaC::ex& t) {
@@ -242,7 +266,8 @@ GiNaC::ex exp_of(const GiNaC::ex& arg) {
         }
       }
     }
-    if (found && GiNaC::is_a<GiNaC::numeric>(c)) factor *= GiNaC::pow(lg.op(0), c);
+    if (found && (GiNaC::is_a<GiNaC::numeric>(c) || (symbolic_ && !c.has(GiNaC::log(GiNaC::wild())))))
+      factor *= GiNaC::pow(lg.op(0), c);
     else rest += t;
   };
   if (GiNaC::is_a<GiNaC::add>(a))
@@ -250,6 +275,42 @@ GiNaC::ex exp_of(const GiNaC::ex& arg) {
   else
     one(a);
   return factor * GiNaC::exp(rest);
+}
+}  // namespace
+
+namespace {
+struct PowerMerger : GiNaC::map_function {
+  // (base symbol, exponent) of x or x^a or (x^a)^k with integer k.
+  static std::optional<std::pair<GiNaC::ex, GiNaC::ex>> split(const GiNaC::ex& t) {
+    if (GiNaC::is_a<GiNaC::symbol>(t)) return std::make_pair(t, GiNaC::ex(1));
+    if (!GiNaC::is_a<GiNaC::power>(t)) return std::nullopt;
+    if (GiNaC::is_a<GiNaC::symbol>(t.op(0))) return std::make_pair(t.op(0), t.op(1));
+    if (GiNaC::is_a<GiNaC::numeric>(t.op(1)) && GiNaC::ex_to<GiNaC::numeric>(t.op(1)).is_integer())
+      if (auto inner = split(t.op(0))) return std::make_pair(inner->first, inner->second * t.op(1));
+    return std::nullopt;
+  }
+  GiNaC::ex operator()(const GiNaC::ex& e) override {
+    const GiNaC::ex m = e.map(*this);
+    if (GiNaC::is_a<GiNaC::power>(m)) {
+      auto s = split(m);
+      return s ? GiNaC::pow(s->first, s->second.expand()) : m;
+    }
+    if (!GiNaC::is_a<GiNaC::mul>(m)) return m;
+    GiNaC::exmap exps;
+    GiNaC::ex rest = 1;
+    for (std::size_t i = 0; i < m.nops(); ++i) {
+      if (auto s = split(m.op(i))) exps[s->first] += s->second;
+      else rest *= m.op(i);
+    }
+    for (const auto& [b, k] : exps) rest *= GiNaC::pow(b, k.expand());
+    return rest;
+  }
+};
+}  // namespace
+
+GiNaC::ex merge_powers(const GiNaC::ex& e) {
+  PowerMerger m;
+  return m(e);
 }
 
 bool depends_on(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols) {

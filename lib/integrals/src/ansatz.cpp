@@ -257,11 +257,12 @@ std::optional<std::pair<ex, GiNaC::lst>> solve(const std::vector<Operator>& ops,
                                               const std::vector<ex>& rhs,
                                               const std::vector<symbol>& x, int degree,
                                               const Deadline& deadline, bool homogeneous,
-                                              bool angles_polynomial) {
+                                              bool angles_polynomial, const std::vector<ex>& extra = {}) {
   std::vector<ex> all;
   for (const auto& op : ops)
     for (const auto& c : op.coefficients) all.push_back(c);
   for (const auto& r : rhs) all.push_back(r);
+  for (const auto& e : extra) all.push_back(e);
   std::vector<bool> polynomial(x.size(), true);
   if (!angles_polynomial)
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -376,12 +377,48 @@ std::vector<GiNaC::ex> ansatz_invariants(const std::vector<Operator>& ops,
 std::optional<GiNaC::ex> ansatz_particular(const std::vector<Operator>& ops,
                                            const std::vector<GiNaC::ex>& rhs,
                                            const std::vector<GiNaC::symbol>& x, int degree,
-                                           const Deadline& deadline, bool angles_polynomial) {
-  auto r = solve(ops, rhs, x, degree, deadline, false, angles_polynomial);
+                                           const Deadline& deadline, bool angles_polynomial,
+                                           const std::vector<GiNaC::ex>& extra_atoms) {
+  auto r = solve(ops, rhs, x, degree, deadline, false, angles_polynomial, extra_atoms);
   if (!r) return std::nullopt;
   GiNaC::exmap zero;
   for (const auto& c : r->second) zero[c] = 0;
   return GiNaC::normal(r->first.subs(zero, GiNaC::subs_options::no_pattern));
+}
+
+std::vector<GiNaC::ex> log_atoms(const std::vector<Operator>& ops, const std::vector<GiNaC::ex>& rhs,
+                                 const std::vector<GiNaC::symbol>& x, std::size_t limit) {
+  std::vector<ex> out;
+  auto depends = [&](const ex& e) {
+    for (const auto& v : x)
+      if (e.has(v)) return true;
+    return false;
+  };
+  auto add = [&](const ex& f) {
+    if (!depends(f) || GiNaC::is_a<GiNaC::symbol>(f)) return;  // log(x_i): the equation's own
+    ex g = f;
+    if (GiNaC::is_a<GiNaC::mul>(g) || GiNaC::is_a<GiNaC::numeric>(g)) return;
+    if (expr::sign_is_negative(g)) g = -g;
+    const ex l = GiNaC::log(g);
+    for (const auto& o : out)
+      if (o.is_equal(l)) return;
+    if (out.size() < limit) out.push_back(l);
+  };
+  for (std::size_t a = 0; a < ops.size() && a < rhs.size(); ++a)
+    for (const auto& P : ops[a].coefficients) {
+      if (P.is_zero()) continue;
+      try {
+        GiNaC::exmap repl;
+        const ex den = GiNaC::normal(rhs[a] / P).denom();
+        const ex f = GiNaC::factor(den.to_polynomial(repl)).subs(repl, GiNaC::subs_options::no_pattern);
+        const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
+        for (std::size_t i = 0; i < fs.nops(); ++i)
+          add(GiNaC::is_a<GiNaC::power>(fs.op(i)) && GiNaC::is_a<GiNaC::numeric>(fs.op(i).op(1)) ? fs.op(i).op(0)
+                                                                                                 : fs.op(i));
+      } catch (const std::exception&) {
+      }
+    }
+  return out;
 }
 
 }  // namespace idapbc::integrals

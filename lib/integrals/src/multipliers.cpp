@@ -243,11 +243,56 @@ std::vector<PfaffianIntegral> multiplier_invariants(const Operator& op,
       tmpl.push_back(t);
     }
     deadline.check();
-    for (const auto& l : null_vectors(tmpl, a, P, x, false)) {
+    const auto V = null_vectors(tmpl, a, P, x, false);
+    auto attempt = [&](const std::vector<ex>& l) {
       deadline.check();
-      if (exact(l, x)) continue;  // polynomial potentials: the ansatz finds them
+      if (exact(l, x)) return;  // polynomial potentials: the ansatz finds them
       if (auto r = integrate_pfaffian(l, x)) offer(*r);
-    }
+    };
+    for (const auto& l : V) attempt(l);
+    // A basis vector of the null space may mix an integrable form with exact ones; on a
+    // pencil v + t w the curl test is a polynomial identity quadratic in t: its rational
+    // roots give the integrable members.
+    if (out.empty() && V.size() <= 4)
+      for (std::size_t i = 0; i < V.size(); ++i)
+        for (std::size_t j = 0; j < V.size(); ++j) {
+          if (i == j) continue;
+          symbol t("t_pencil");
+          std::vector<ex> l;
+          for (std::size_t k = 0; k < n; ++k) l.push_back(V[i][k] + t * V[j][k]);
+          const ex c = GiNaC::normal(curl_value(l, x)).numer().expand();
+          // Coefficients of the monomials in x: polynomials in t; their gcd's rational roots.
+          GiNaC::exmap rows;
+          const ex terms = GiNaC::is_a<GiNaC::add>(c) ? c : GiNaC::lst{c};
+          for (std::size_t q = 0; q < terms.nops(); ++q) {
+            ex mono = 1, rest = 1;
+            const ex fs = GiNaC::is_a<GiNaC::mul>(terms.op(q)) ? terms.op(q) : GiNaC::lst{terms.op(q)};
+            for (std::size_t k = 0; k < fs.nops(); ++k) (depends_on_any(fs.op(k), x) ? mono : rest) *= fs.op(k);
+            rows[mono] += rest;
+          }
+          ex g = 0;
+          for (const auto& [m, k] : rows) {
+            const ex kk = k.expand();
+            if (kk.is_zero()) continue;
+            if (!kk.is_polynomial(t)) {
+              g = 1;
+              break;
+            }
+            g = g.is_zero() ? kk : GiNaC::gcd(g, kk);
+          }
+          if (g.is_zero() || g.degree(t) < 1) continue;
+          const ex f = GiNaC::factor(g);
+          const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
+          for (std::size_t k = 0; k < fs.nops(); ++k) {
+            const ex b = GiNaC::is_a<GiNaC::power>(fs.op(k)) ? fs.op(k).op(0) : fs.op(k);
+            if (b.degree(t) != 1) continue;
+            const ex t0 = GiNaC::normal(-b.coeff(t, 0) / b.coeff(t, 1));
+            std::vector<ex> l0;
+            for (const auto& e : l) l0.push_back(GiNaC::normal(e.subs(t == t0)));
+            attempt(l0);
+          }
+          if (!out.empty()) return out;
+        }
   }
   return out;
 }

@@ -240,7 +240,8 @@ std::optional<ex> raw(const ex& f, const symbol& x, int depth) {
 std::optional<GiNaC::ex> integrate(const GiNaC::ex& f, const GiNaC::symbol& x) {
   std::optional<ex> r;
   try {
-    r = raw(expr::merge_exp(f), x, 0);
+    // Symbolic exponents meet the power rule: x^2 exp(-n log x) = x^(2 - n).
+    r = raw(expr::exp_to_power(expr::merge_exp(f)), x, 0);
   } catch (const std::exception&) {
     return std::nullopt;
   }

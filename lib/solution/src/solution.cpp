@@ -107,7 +107,7 @@ std::optional<std::pair<ex, std::string>> direct_particular(Checker& chk) {
 
 // An invariant in a tidy form: denominators and constant factors removed,
 // common factors collected, no leading minus.
-ex tidy(const ex& phi, const std::vector<symbol>& x) {
+ex tidy_impl(const ex& phi, const std::vector<symbol>& x) {
   auto has_var = [&](const ex& e) {
     for (const auto& v : x)
       if (e.has(v)) return true;
@@ -170,6 +170,16 @@ ex tidy(const ex& phi, const std::vector<symbol>& x) {
   p = GiNaC::collect_common_factors(p);
   if (expr::leading_minus(p)) p = -p;
   return p;
+}
+
+// A cosmetic step: when GiNaC gives up inside it (its heuristic gcd throws on some term
+// orders), the invariant stays as found.
+ex tidy(const ex& phi, const std::vector<symbol>& x) {
+  try {
+    return tidy_impl(phi, x);
+  } catch (const std::exception&) {
+    return phi;
+  }
 }
 
 // u_p = int R/P_i dx_i along the characteristics, the other variables
@@ -251,6 +261,22 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
       if (u) return u;
     }
   if (auto d = attempt([&] { return reduced_particular(chk, inv); })) return d;
+  // Logarithms of the factors of the integrands' denominators (log(cos q) for a tan q,
+  // log(L0 + L1 q) for a 1/(L0 + L1 q)), at low degree.
+  const auto logs = integrals::log_atoms(chk.ops, chk.rhs, chk.x);
+  if (!logs.empty())
+    for (int deg = 1; deg <= 2; ++deg) {
+      deadline.check();
+      auto u = attempt([&]() -> Found {
+        auto v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, false, logs);
+        if (!v) v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, true, logs);
+        if (v && chk.holds(*v, false))
+          return std::make_pair(*v, "undetermined coefficients with logarithms of the integrands' "
+                                    "denominators, degree " + std::to_string(deg));
+        return std::nullopt;
+      });
+      if (u) return u;
+    }
   return std::nullopt;
 }
 
@@ -302,10 +328,17 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
         for (std::size_t a = 0; a < P.size(); ++a)
           mu_ok = mu_ok && expr::vanishes(integrals::apply(P[a], mu, x) - A[a] * mu);
         if (mu_ok) {
-          if (auto v = particular_of(vchk, deadline)) {
+          // The invariants of X, for integration along the characteristics on their level sets.
+          auto vinv = integrals::first_integrals(P, x, x.size() - integrals::field_rank(P, x), deadline);
+          for (auto& inv : vinv) inv.value = tidy(inv.value, x);
+          if (auto v = particular_of(vchk, deadline, vinv)) {
             s.implicit = false;
             s.multiplier = mu;
-            s.particular = expr::merge_exp(GiNaC::normal(mu * v->first));
+            s.particular = expr::exp_to_power(expr::merge_exp(GiNaC::normal(mu * v->first)));
+            try {
+              s.particular = GiNaC::normal(*s.particular);
+            } catch (const std::exception&) {
+            }
             s.particular_method = "linear in " + s.unknown.get_name() + ": integrating factor " +
                                   expr::print(mu) + ", then " + v->second;
             chk = Checker{P, Bv, x, A};

@@ -55,6 +55,15 @@ TEST(DivideIn, ParametersInTheLeadingCoefficient) {
   EXPECT_THROW(expr::divide_in(1 / x, x + 1, x), std::invalid_argument);
 }
 
+TEST(MergePowers, SymbolicExponentsCancel) {
+  GiNaC::symbol x("x"), y("y"), n("n");
+  const GiNaC::ex e = GiNaC::pow(x, 3 - n) * GiNaC::pow(x, n) * y / GiNaC::pow(x, 2);
+  EXPECT_TRUE((expr::merge_powers(e) - x * y).is_zero()) << expr::merge_powers(e);
+  EXPECT_TRUE((expr::merge_powers(GiNaC::pow(GiNaC::pow(x, n), -2) * GiNaC::pow(x, 2 * n)) - 1).is_zero());
+  // A non-integer outer exponent is left alone: (x^2)^(1/2) is |x|, not x.
+  EXPECT_FALSE((expr::merge_powers(GiNaC::sqrt(GiNaC::pow(x, 2 * n))) - GiNaC::pow(x, n)).is_zero());
+}
+
 TEST(TexName, PaperSpelling) {
   EXPECT_EQ(expr::tex_name("x1"), "x_{1}");
   EXPECT_EQ(expr::tex_name("theta"), "\\theta");

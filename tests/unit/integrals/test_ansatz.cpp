@@ -83,3 +83,16 @@ TEST(FirstIntegrals, ReductionClosesAPair) {
   EXPECT_TRUE(reduced);
   for (const auto& i : inv) EXPECT_TRUE(expr::vanishes(i.value.diff(x1) + x1 * i.value.diff(x2) + x2 * i.value.diff(x3)));
 }
+
+TEST(Ansatz, ParticularWithLogarithmsOfTheDenominators) {
+  // (x + 1) u_x + y u_y = 1 + y: u = log(x + 1) + y, whose log is none of the equation's
+  // atoms (and no polynomial solves it: the constant term of (x + 1) u_x + y u_y is u_x(0)).
+  const std::vector<integrals::Operator> ops{op({x + 1, y})};
+  const std::vector<ex> rhs{1 + y};
+  EXPECT_FALSE(integrals::ansatz_particular(ops, rhs, {x, y}, 2, Deadline()).has_value());
+  const auto logs = integrals::log_atoms(ops, rhs, {x, y});
+  ASSERT_EQ(logs.size(), 1u);
+  auto u = integrals::ansatz_particular(ops, rhs, {x, y}, 2, Deadline(), true, logs);
+  ASSERT_TRUE(u.has_value());
+  EXPECT_TRUE(expr::vanishes((x + 1) * u->diff(x) + y * u->diff(y) - 1 - y)) << *u;
+}

@@ -78,6 +78,19 @@ TEST(Multipliers, LinearMultipliersOfAnIntegrableForm) {
   for (const auto& r : rs) EXPECT_TRUE(expr::vanishes(apply(P, r.value))) << r.value;
 }
 
+TEST(Multipliers, IntegrableMemberOfAPencil) {
+  // (x^2 - y z, y^2 - z x, z^2 - x y): the linear multipliers with sum lambda_i P_i = 0 are
+  // (y - z, z - x, x - y) (integrable) and grad(x y + y z + z x) (exact); a basis of their
+  // span mixes them, and only the right member of the pencil passes the curl test.
+  const std::vector<ex> P{x * x - y * z, y * y - z * x, z * z - x * y};
+  auto rs = integrals::multiplier_invariants({P}, xyz, Deadline());
+  ASSERT_FALSE(rs.empty());
+  for (const auto& r : rs) {
+    EXPECT_TRUE(expr::vanishes(apply(P, r.value))) << r.value;
+    EXPECT_NE(r.method.find("staged"), std::string::npos) << r.method;
+  }
+}
+
 TEST(Multipliers, NonRationalFieldsAreLeftToOtherMethods) {
   EXPECT_TRUE(integrals::multiplier_invariants({{GiNaC::sin(x), ex(1), ex(0)}}, xyz, Deadline()).empty());
 }

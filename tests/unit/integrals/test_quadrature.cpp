@@ -69,6 +69,13 @@ TEST(Quadrature, QuotientsByExponentials) {
   expect_integrates((x * GiNaC::exp(x) + 1) / GiNaC::exp(2 * x));
 }
 
+// Symbolic exponents: powers of x merged, exp(k log x) = x^k.
+TEST(Quadrature, SymbolicExponents) {
+  expect_integrates(GiNaC::pow(x, 2) * GiNaC::pow(x, -a));
+  expect_integrates(GiNaC::pow(x, 2) / GiNaC::pow(x, a));
+  expect_integrates(GiNaC::exp(-a * GiNaC::log(x)) * x);
+}
+
 TEST(Quadrature, Substitution) {
   expect_integrates(2 * x * GiNaC::exp(x * x));
   expect_integrates(GiNaC::cos(x) / GiNaC::sin(x));

@@ -32,8 +32,18 @@ std::string zero_evidence(const GiNaC::ex& e);
 // integrating factors stay algebraic.
 GiNaC::ex exp_of(const GiNaC::ex& arg);
 
+// Every exp(a + c log g) in `e` as exp(a) g^c, also for symbolic c (the principal power),
+// then powers of one symbol merged (merge_powers): x^2 exp(-n log x) = x^(2 - n). Kept
+// local (quadrature, integrating factors): symbolic powers are harder on GiNaC's gcd.
+GiNaC::ex exp_to_power(const GiNaC::ex& e);
+
 // Products and integer powers of exponentials merged: exp(a)*exp(b)^k = exp(a + k b).
 GiNaC::ex merge_exp(const GiNaC::ex& e);
+
+// Powers of the same symbol in products merged, x^a x^b = x^(a + b), and
+// (x^a)^k = x^(a k) for integer k (principal powers): symbolic exponents
+// that cancel then leave the normal form.
+GiNaC::ex merge_powers(const GiNaC::ex& e);
 
 // Zero at 20 random points in 50-digit arithmetic (no symbolic attempt):
 // for expressions too large for a normal form.

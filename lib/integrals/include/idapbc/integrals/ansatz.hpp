@@ -29,9 +29,18 @@ std::vector<GiNaC::ex> ansatz_invariants(const std::vector<Operator>& ops,
 // A solution of X_a u = f_a for all a of total degree <= degree, if one
 // exists. Without `angles_polynomial`, variables that occur only inside
 // sin/cos/tan enter through their sines and cosines alone (a smaller basis).
+// `extra_atoms` (such as log(f) for the factors f of the coefficients) join
+// the equation's own atoms.
 std::optional<GiNaC::ex> ansatz_particular(const std::vector<Operator>& ops,
                                            const std::vector<GiNaC::ex>& rhs,
                                            const std::vector<GiNaC::symbol>& x, int degree,
-                                           const Deadline& deadline, bool angles_polynomial = true);
+                                           const Deadline& deadline, bool angles_polynomial = true,
+                                           const std::vector<GiNaC::ex>& extra_atoms = {});
+
+// Candidate logarithmic atoms for a particular solution: log(f) for the
+// irreducible factors f (depending on x) of the denominators of f_a / P_ai,
+// the integrands of the characteristic system, at most `limit` of them.
+std::vector<GiNaC::ex> log_atoms(const std::vector<Operator>& ops, const std::vector<GiNaC::ex>& rhs,
+                                 const std::vector<GiNaC::symbol>& x, std::size_t limit = 3);
 
 }  // namespace idapbc::integrals
