@@ -2,6 +2,7 @@
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/print.hpp"
 
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <random>
@@ -307,6 +308,37 @@ struct PowerMerger : GiNaC::map_function {
   }
 };
 }  // namespace
+
+namespace {
+struct PositiveSplitter : GiNaC::map_function {
+  explicit PositiveSplitter(const std::vector<GiNaC::symbol>& p) : positive(p) {}
+  bool is_positive(const GiNaC::ex& f) const {
+    if (GiNaC::is_a<GiNaC::numeric>(f)) return GiNaC::ex_to<GiNaC::numeric>(f).is_positive();
+    if (GiNaC::is_a<GiNaC::symbol>(f))
+      return std::find(positive.begin(), positive.end(), f) != positive.end();
+    if (GiNaC::is_a<GiNaC::power>(f))
+      return is_positive(f.op(0)) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+             GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_real();
+    return false;
+  }
+  GiNaC::ex operator()(const GiNaC::ex& e) override {
+    const GiNaC::ex m = e.map(*this);
+    if (!GiNaC::is_a<GiNaC::power>(m) || !GiNaC::is_a<GiNaC::numeric>(m.op(1)) ||
+        GiNaC::ex_to<GiNaC::numeric>(m.op(1)).is_integer() || !GiNaC::is_a<GiNaC::mul>(m.op(0)))
+      return m;
+    GiNaC::ex pos = 1, rest = 1;
+    for (std::size_t i = 0; i < m.op(0).nops(); ++i) (is_positive(m.op(0).op(i)) ? pos : rest) *= m.op(0).op(i);
+    if (pos.is_equal(1)) return m;
+    return GiNaC::pow(pos, m.op(1)).expand() * GiNaC::pow(rest, m.op(1));
+  }
+  const std::vector<GiNaC::symbol>& positive;
+};
+}  // namespace
+
+GiNaC::ex split_positive_powers(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& positive) {
+  PositiveSplitter s(positive);
+  return s(e);
+}
 
 GiNaC::ex merge_powers(const GiNaC::ex& e) {
   PowerMerger m;

@@ -136,7 +136,7 @@ void build_pch(Model& m, Checker& c) {
   c.symmetric(s.R);
   c.psd(s.R);
   c.full_column_rank(s.g);
-  m.H = s.H.value;
+  m.H = expr::split_positive_powers(s.H.value, s.positive);
   m.J = s.J.to_ginac();
   m.R = s.R.to_ginac();
   m.g = s.g.to_ginac();
@@ -173,7 +173,7 @@ void build_mechanical(Model& m, Checker& c) {
   if (expr::vanishes(m.M.determinant())) throw errors::singular(s.M.where, "M");
   c.full_column_rank(s.G);
   m.G = s.G.to_ginac();
-  m.V = s.V.value;
+  m.V = expr::split_positive_powers(s.V.value, s.positive);
   GiNaC::matrix Minv = m.M.inverse();
   if (s.M_d) {
     c.shape(*s.M_d, n, n, square);

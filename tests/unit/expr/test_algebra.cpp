@@ -64,6 +64,16 @@ TEST(MergePowers, SymbolicExponentsCancel) {
   EXPECT_FALSE((expr::merge_powers(GiNaC::sqrt(GiNaC::pow(x, 2 * n))) - GiNaC::pow(x, n)).is_zero());
 }
 
+TEST(SplitPositivePowers, RadicalsShareTheirAtoms) {
+  GiNaC::symbol x("x"), A("A"), c("c");
+  const GiNaC::ex a = expr::split_positive_powers(GiNaC::sqrt(2 * x / A), {A});
+  EXPECT_TRUE((a - GiNaC::sqrt(GiNaC::ex(2)) * GiNaC::pow(A, GiNaC::numeric(-1, 2)) * GiNaC::sqrt(x)).is_zero()) << a;
+  const GiNaC::ex b = expr::split_positive_powers(GiNaC::sqrt(A / x) * x, {A});
+  EXPECT_TRUE((b - GiNaC::sqrt(A) * GiNaC::sqrt(x)).is_zero()) << b;
+  // Neither x nor c is known to be positive: sqrt(x c) stays as it is.
+  EXPECT_TRUE((expr::split_positive_powers(GiNaC::sqrt(x * c), {A}) - GiNaC::sqrt(x * c)).is_zero());
+}
+
 TEST(TexName, PaperSpelling) {
   EXPECT_EQ(expr::tex_name("x1"), "x_{1}");
   EXPECT_EQ(expr::tex_name("theta"), "\\theta");

@@ -45,6 +45,12 @@ GiNaC::ex merge_exp(const GiNaC::ex& e);
 // that cancel then leave the normal form.
 GiNaC::ex merge_powers(const GiNaC::ex& e);
 
+// (p a)^k = p^k a^k for the factors p of a power's base that are positive (positive
+// numbers, the `positive` symbols and their real powers), k not an integer: valid for
+// the principal power since log(p a) = log p + log a when p > 0. Radicals of one energy
+// then share their atoms: sqrt(x/A) and sqrt(A/x) x become A^(-1/2) x^(1/2), A^(1/2) x^(1/2).
+GiNaC::ex split_positive_powers(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& positive);
+
 // Zero at 20 random points in 50-digit arithmetic (no symbolic attempt):
 // for expressions too large for a normal form.
 bool numerically_zero(const GiNaC::ex& e);
