@@ -109,6 +109,57 @@ std::optional<ex> bernoulli(const ex& F, const symbol& x, const symbol& y) {
   return GiNaC::pow(y, m) * mu - *ib;
 }
 
+// Riccati: F = a(x) y^2 + b(x) y + c(x), a != 0, with a particular solution y1 = k x^m
+// (m = -2..2, k by undetermined coefficients: the rational roots of the gcd of the
+// residual's coefficients). y = y1 + 1/v gives the linear v' = -(2 a y1 + b) v - a.
+std::optional<ex> riccati(const ex& F, const symbol& x, const symbol& y) {
+  const ex nd = GiNaC::normal(F).numer_denom();
+  const ex num = nd.op(0).expand(), den = nd.op(1);
+  if (den.has(y) || !num.is_polynomial(y) || num.degree(y) != 2) return std::nullopt;
+  const ex a = GiNaC::normal(num.coeff(y, 2) / den), b = GiNaC::normal(num.coeff(y, 1) / den),
+           c = GiNaC::normal(num.coeff(y, 0) / den);
+  if (c.is_zero()) return std::nullopt;  // Bernoulli
+  symbol k("k_riccati");
+  for (int m : {-1, 0, 1, -2, 2}) {
+    const ex y1 = k * GiNaC::pow(x, m);
+    const ex r = GiNaC::normal(a * y1 * y1 + b * y1 + c - y1.diff(x)).numer().expand();
+    // Coefficients of the powers of x: polynomials in k; the roots of their gcd.
+    GiNaC::exmap rows;
+    const ex terms = GiNaC::is_a<GiNaC::add>(r) ? r : GiNaC::lst{r};
+    for (std::size_t i = 0; i < terms.nops(); ++i) {
+      ex mono = 1, rest = 1;
+      const ex fs = GiNaC::is_a<GiNaC::mul>(terms.op(i)) ? terms.op(i) : GiNaC::lst{terms.op(i)};
+      for (std::size_t j = 0; j < fs.nops(); ++j) (fs.op(j).has(x) ? mono : rest) *= fs.op(j);
+      rows[mono] += rest;
+    }
+    ex g = 0;
+    bool polynomial = true;
+    for (const auto& [mono, co] : rows) {
+      const ex cc = co.expand();
+      if (cc.is_zero()) continue;
+      if (!cc.is_polynomial(k)) {
+        polynomial = false;
+        break;
+      }
+      g = g.is_zero() ? cc : GiNaC::gcd(g, cc);
+    }
+    if (!polynomial || g.is_zero() || g.degree(k) < 1) continue;
+    const ex f = GiNaC::factor(g);
+    const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
+    for (std::size_t i = 0; i < fs.nops(); ++i) {
+      const ex base = GiNaC::is_a<GiNaC::power>(fs.op(i)) ? fs.op(i).op(0) : fs.op(i);
+      if (base.degree(k) != 1) continue;
+      const ex k0 = GiNaC::normal(-base.coeff(k, 0) / base.coeff(k, 1));
+      if (k0.is_zero()) continue;
+      const ex p = GiNaC::normal(y1.subs(k == k0));
+      symbol v("v_riccati");
+      auto lin = linear(GiNaC::normal(-(2 * a * p + b) * v - a), x, v);
+      if (lin) return lin->subs(v == 1 / (y - p));
+    }
+  }
+  return std::nullopt;
+}
+
 // M dx + N dy = 0 exact: phi = int M dx + int (N - d/dy int M dx) dy.
 std::optional<ex> exact(const ex& M, const ex& N, const symbol& x, const symbol& y) {
   if (!expr::vanishes(M.diff(y) - N.diff(x))) return std::nullopt;
@@ -177,6 +228,7 @@ std::optional<OdeIntegral> ode_first_integral(const GiNaC::ex& Px, const GiNaC::
         {"exact", [&] { return exact(M, N, x, y); }},
         {"integrating factor", [&] { return integrating_factor(M, N, x, y); }},
         {"homogeneous", [&] { return homogeneous(F, x, y); }},
+        {"Riccati", [&] { return riccati(F, x, y); }},
     };
     for (const auto& t : tries) {
       auto r = t.f();

@@ -45,7 +45,11 @@ TEST(Ode, ZeroCoefficient) {
   ASSERT_TRUE(r);
   EXPECT_EQ(r->value, y);
 }
+TEST(Ode, RiccatiWithAPowerSolution) {
+  // y' = 2/x^2 - y^2 has y = 2/x (and y = -1/x).
+  expect_integral(ex(1), 2 / (x * x) - y * y, "Riccati");
+}
 TEST(Ode, NotFoundIsNotAGuess) {
-  // Riccati with no elementary integral by these classes.
+  // Riccati with no elementary integral (no particular solution k x^m).
   EXPECT_FALSE(integrals::ode_first_integral(1, x * x + y * y, x, y).has_value());
 }

@@ -1,7 +1,7 @@
 // First integrals of first-order ODEs in two variables, dy/dx = Py/Px
 // (Sneddon ch. 1; the classic classes): separable, linear in y (or in x),
 // Bernoulli in y (or in x), exact, integrating factor of one variable,
-// homogeneous of degree 0.
+// homogeneous of degree 0, Riccati with a particular solution k x^m.
 // Other symbols in Px, Py are constants. Every result is checked.
 #pragma once
 
