@@ -340,6 +340,35 @@ GiNaC::ex split_positive_powers(const GiNaC::ex& e, const std::vector<GiNaC::sym
   return s(e);
 }
 
+std::vector<GiNaC::ex> identity_roots(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars,
+                                      const GiNaC::symbol& t) {
+  const GiNaC::ex p = GiNaC::normal(e).numer().expand();
+  GiNaC::exmap rows;  // monomial in vars -> coefficient (a polynomial in t)
+  const GiNaC::ex terms = GiNaC::is_a<GiNaC::add>(p) ? p : GiNaC::lst{p};
+  for (std::size_t i = 0; i < terms.nops(); ++i) {
+    GiNaC::ex mono = 1, rest = 1;
+    const GiNaC::ex fs = GiNaC::is_a<GiNaC::mul>(terms.op(i)) ? terms.op(i) : GiNaC::lst{terms.op(i)};
+    for (std::size_t j = 0; j < fs.nops(); ++j) (depends_on(fs.op(j), vars) ? mono : rest) *= fs.op(j);
+    rows[mono] += rest;
+  }
+  GiNaC::ex g = 0;
+  for (const auto& [mono, c] : rows) {
+    const GiNaC::ex cc = c.expand();
+    if (cc.is_zero()) continue;
+    if (!cc.is_polynomial(t)) return {};
+    g = g.is_zero() ? cc : GiNaC::gcd(g, cc);
+  }
+  if (g.is_zero() || g.degree(t) < 1) return {};
+  std::vector<GiNaC::ex> out;
+  const GiNaC::ex f = GiNaC::factor(g);
+  const GiNaC::ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
+  for (std::size_t i = 0; i < fs.nops(); ++i) {
+    const GiNaC::ex b = GiNaC::is_a<GiNaC::power>(fs.op(i)) ? fs.op(i).op(0) : fs.op(i);
+    if (b.degree(t) == 1) out.push_back(GiNaC::normal(-b.coeff(t, 0) / b.coeff(t, 1)));
+  }
+  return out;
+}
+
 GiNaC::ex merge_powers(const GiNaC::ex& e) {
   PowerMerger m;
   return m(e);

@@ -260,33 +260,7 @@ std::vector<PfaffianIntegral> multiplier_invariants(const Operator& op,
           symbol t("t_pencil");
           std::vector<ex> l;
           for (std::size_t k = 0; k < n; ++k) l.push_back(V[i][k] + t * V[j][k]);
-          const ex c = GiNaC::normal(curl_value(l, x)).numer().expand();
-          // Coefficients of the monomials in x: polynomials in t; their gcd's rational roots.
-          GiNaC::exmap rows;
-          const ex terms = GiNaC::is_a<GiNaC::add>(c) ? c : GiNaC::lst{c};
-          for (std::size_t q = 0; q < terms.nops(); ++q) {
-            ex mono = 1, rest = 1;
-            const ex fs = GiNaC::is_a<GiNaC::mul>(terms.op(q)) ? terms.op(q) : GiNaC::lst{terms.op(q)};
-            for (std::size_t k = 0; k < fs.nops(); ++k) (depends_on_any(fs.op(k), x) ? mono : rest) *= fs.op(k);
-            rows[mono] += rest;
-          }
-          ex g = 0;
-          for (const auto& [m, k] : rows) {
-            const ex kk = k.expand();
-            if (kk.is_zero()) continue;
-            if (!kk.is_polynomial(t)) {
-              g = 1;
-              break;
-            }
-            g = g.is_zero() ? kk : GiNaC::gcd(g, kk);
-          }
-          if (g.is_zero() || g.degree(t) < 1) continue;
-          const ex f = GiNaC::factor(g);
-          const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
-          for (std::size_t k = 0; k < fs.nops(); ++k) {
-            const ex b = GiNaC::is_a<GiNaC::power>(fs.op(k)) ? fs.op(k).op(0) : fs.op(k);
-            if (b.degree(t) != 1) continue;
-            const ex t0 = GiNaC::normal(-b.coeff(t, 0) / b.coeff(t, 1));
+          for (const ex& t0 : expr::identity_roots(curl_value(l, x), x, t)) {
             std::vector<ex> l0;
             for (const auto& e : l) l0.push_back(GiNaC::normal(e.subs(t == t0)));
             attempt(l0);

@@ -122,34 +122,7 @@ std::optional<ex> riccati(const ex& F, const symbol& x, const symbol& y) {
   symbol k("k_riccati");
   for (int m : {-1, 0, 1, -2, 2}) {
     const ex y1 = k * GiNaC::pow(x, m);
-    const ex r = GiNaC::normal(a * y1 * y1 + b * y1 + c - y1.diff(x)).numer().expand();
-    // Coefficients of the powers of x: polynomials in k; the roots of their gcd.
-    GiNaC::exmap rows;
-    const ex terms = GiNaC::is_a<GiNaC::add>(r) ? r : GiNaC::lst{r};
-    for (std::size_t i = 0; i < terms.nops(); ++i) {
-      ex mono = 1, rest = 1;
-      const ex fs = GiNaC::is_a<GiNaC::mul>(terms.op(i)) ? terms.op(i) : GiNaC::lst{terms.op(i)};
-      for (std::size_t j = 0; j < fs.nops(); ++j) (fs.op(j).has(x) ? mono : rest) *= fs.op(j);
-      rows[mono] += rest;
-    }
-    ex g = 0;
-    bool polynomial = true;
-    for (const auto& [mono, co] : rows) {
-      const ex cc = co.expand();
-      if (cc.is_zero()) continue;
-      if (!cc.is_polynomial(k)) {
-        polynomial = false;
-        break;
-      }
-      g = g.is_zero() ? cc : GiNaC::gcd(g, cc);
-    }
-    if (!polynomial || g.is_zero() || g.degree(k) < 1) continue;
-    const ex f = GiNaC::factor(g);
-    const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
-    for (std::size_t i = 0; i < fs.nops(); ++i) {
-      const ex base = GiNaC::is_a<GiNaC::power>(fs.op(i)) ? fs.op(i).op(0) : fs.op(i);
-      if (base.degree(k) != 1) continue;
-      const ex k0 = GiNaC::normal(-base.coeff(k, 0) / base.coeff(k, 1));
+    for (const ex& k0 : expr::identity_roots(a * y1 * y1 + b * y1 + c - y1.diff(x), {x}, k)) {
       if (k0.is_zero()) continue;
       const ex p = GiNaC::normal(y1.subs(k == k0));
       symbol v("v_riccati");

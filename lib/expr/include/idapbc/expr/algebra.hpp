@@ -51,6 +51,12 @@ GiNaC::ex merge_powers(const GiNaC::ex& e);
 // then share their atoms: sqrt(x/A) and sqrt(A/x) x become A^(-1/2) x^(1/2), A^(1/2) x^(1/2).
 GiNaC::ex split_positive_powers(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& positive);
 
+// The values t0 of the symbol t (rational in the parameters) for which the polynomial
+// identity e(t0) = 0 holds in the variables `vars`: the roots of the linear factors of the gcd
+// of e's coefficients (as a polynomial in vars). Empty when none is found.
+std::vector<GiNaC::ex> identity_roots(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars,
+                                      const GiNaC::symbol& t);
+
 // Zero at 20 random points in 50-digit arithmetic (no symbolic attempt):
 // for expressions too large for a normal form.
 bool numerically_zero(const GiNaC::ex& e);
