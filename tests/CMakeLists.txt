@@ -17,7 +17,8 @@ set(SRC ${PROJECT_SOURCE_DIR})
 # Golden: every shipped spec and every unseen system against an independent
 # SymPy derivation.
 file(GLOB shipped_specs ${SRC}/specs/*.yaml)
-file(GLOB unseen_specs ${SRC}/tests/golden/unseen/*.yaml ${SRC}/tests/golden/unseen2/*.yaml)
+file(GLOB unseen_specs ${SRC}/tests/golden/unseen/*.yaml ${SRC}/tests/golden/unseen2/*.yaml
+     ${SRC}/tests/golden/unseen3/*.yaml)
 foreach(spec IN LISTS shipped_specs unseen_specs)
   get_filename_component(stem ${spec} NAME_WE)
   add_test(NAME golden.${stem}
