@@ -132,6 +132,12 @@ class AtomSpace {
         pending_.push_back({ls, {ex(0), g, 2}});
         return;
       }
+      if (n == "atan") {
+        symbol as("a_" + std::to_string(gens_.size()));
+        add_atom(e, as);
+        pending_.push_back({as, {ex(0), g, 4}});
+        return;
+      }
       ok_ = false;
       return;
     }
@@ -170,6 +176,7 @@ class AtomSpace {
           case 0: da[i] = other * gi; break;        // d exp = exp dg
           case 2: da[i] = gi / g.subs(forward_, GiNaC::subs_options::no_pattern); break;  // d log
           case 3: da[i] = gi / (2 * other); break;  // d sqrt
+          case 4: da[i] = gi / (1 + GiNaC::pow(g.subs(forward_, GiNaC::subs_options::no_pattern), 2)); break;  // d atan
         }
       }
       derivs_[a] = da;

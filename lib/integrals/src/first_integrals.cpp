@@ -7,6 +7,7 @@
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/integrals/multipliers.hpp"
 #include "idapbc/integrals/ode.hpp"
+#include "idapbc/integrals/time_functions.hpp"
 
 namespace idapbc::integrals {
 
@@ -169,8 +170,15 @@ std::vector<Invariant> pair_integrals(const Operator& op, const std::vector<symb
       bool done = false;
       if (others.size() == 1) {
         const symbol& xk = x[others[0]];
-        for (const ex& psi : std::vector<ex>(pair_found)) {
-          if (!psi.has(xk) || psi.has(x[j])) continue;
+        // Each invariant as found, and exponentiated (log z - log y is z/y, linear in z).
+        std::vector<ex> forms;
+        for (const ex& psi : pair_found) {
+          forms.push_back(psi);
+          if (psi.has(GiNaC::log(GiNaC::wild())))
+            forms.push_back(GiNaC::normal(expr::exp_to_power(expr::exp_of(psi))));
+        }
+        for (const ex& psi : forms) {
+          if (!psi.has(xk)) continue;
           ex A = GiNaC::normal(psi.diff(xk));
           if (A.has(xk) || A.is_zero()) continue;
           ex B = GiNaC::normal(psi - A * xk);
@@ -227,7 +235,7 @@ std::size_t field_rank(const std::vector<Operator>& ops, const std::vector<GiNaC
 
 std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
                                        const std::vector<GiNaC::symbol>& x, std::size_t wanted,
-                                       const Deadline& deadline) {
+                                       const Deadline& deadline, const GiNaC::exmap& values) {
   Collector col(ops, x, wanted);
   if (wanted == 0) return {};
   // A stage that GiNaC gives up inside (it throws on some inputs, such as a heuristic gcd on
@@ -306,6 +314,16 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
     attempt([&] {
       for (const auto& phi : ansatz_invariants(ops, x, d, deadline)) {
         col.offer(phi, "undetermined coefficients, degree " + std::to_string(d));
+        if (col.done()) break;
+      }
+    });
+  }
+  // 4b. Time functions: tau_a - tau_b (helices, spirals: the angle of a rotation).
+  for (const auto& op : ops) {
+    if (col.done()) break;
+    attempt([&] {
+      for (const auto& r : time_invariants(time_functions(op, x, deadline, values))) {
+        col.offer(r.value, "time functions: " + r.method);
         if (col.done()) break;
       }
     });

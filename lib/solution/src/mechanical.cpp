@@ -250,7 +250,7 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
       std::vector<const matching::Pde*> ptrs;
       for (const auto& p : pdes) ptrs.push_back(&p);
       std::vector<pfaffian::System> none;
-      Solved ks = solve_one(ptrs, deadline, none);
+      Solved ks = solve_one(ptrs, deadline, none, out.pfaffian.matching.model.parameter_values);
       kin.pde = ks;
       // An invariant linear in u gives u = (C - B)/A.
       std::optional<std::pair<ex, ex>> family;
@@ -348,7 +348,8 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
   out.pfaffian = pfaffian::derive_pfaffian(matching::derive_matching(m1));
   std::vector<const matching::Pde*> ptrs;
   for (const auto& e : out.pfaffian.matching.pdes) ptrs.push_back(&e);
-  if (!ptrs.empty()) out.solutions.push_back(solve_one(ptrs, deadline, out.pfaffian.systems));
+  if (!ptrs.empty())
+    out.solutions.push_back(solve_one(ptrs, deadline, out.pfaffian.systems, m1.parameter_values));
   out.kinetic = kin;
 }
 

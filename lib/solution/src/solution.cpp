@@ -5,6 +5,7 @@
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/integrals/quadrature.hpp"
+#include "idapbc/integrals/time_functions.hpp"
 #include "solve_one.hpp"
 
 namespace idapbc::solution {
@@ -66,6 +67,7 @@ struct Checker {
   std::vector<ex> rhs;
   std::vector<symbol> x;
   std::vector<ex> linear;
+  GiNaC::exmap values;  // the parameters' values, for the methods that depend on a sign
   std::string evidence = "symbolic";
 
   bool holds(const ex& u, bool homogeneous) {
@@ -261,29 +263,55 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
       if (u) return u;
     }
   if (auto d = attempt([&] { return reduced_particular(chk, inv); })) return d;
+  // R an invariant and tau a time function (X tau = 1): u = R tau.
+  if (chk.ops.size() == 1)
+    if (auto d = attempt([&]() -> Found {
+          const auto& op = chk.ops[0];
+          if (!expr::vanishes(integrals::apply(op, chk.rhs[0], chk.x))) return std::nullopt;
+          for (const auto& t : integrals::time_functions(op, chk.x, deadline, chk.values)) {
+            ex up = GiNaC::normal(chk.rhs[0] * t.tau());
+            if (chk.holds(up, false))
+              return std::make_pair(up, "the right side is an invariant: its product with the time "
+                                        "function from " + t.origin);
+          }
+          return std::nullopt;
+        }))
+      return d;
   // Logarithms of the factors of the integrands' denominators (log(cos q) for a tan q,
-  // log(L0 + L1 q) for a 1/(L0 + L1 q)), at low degree.
+  // log(L0 + L1 q) for a 1/(L0 + L1 q)), and the angles and radii of rotations, at low degree.
   const auto logs = integrals::log_atoms(chk.ops, chk.rhs, chk.x);
-  if (!logs.empty())
+  std::vector<ex> with_angles = logs;
+  try {
+    for (const auto& a : integrals::time_atoms(chk.ops, chk.x, deadline, chk.values)) with_angles.push_back(a);
+  } catch (const Timeout&) {
+    throw;
+  } catch (const std::exception&) {
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto& atoms = pass == 0 ? logs : with_angles;
+    if (atoms.empty() || (pass == 1 && with_angles.size() == logs.size())) continue;
+    const std::string which = pass == 0 ? "the integrands' denominators,"
+                                        : "the integrands' denominators and of rotations, and angles,";
     for (int deg = 1; deg <= 2; ++deg) {
       deadline.check();
       auto u = attempt([&]() -> Found {
-        auto v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, false, logs);
-        if (!v) v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, true, logs);
+        auto v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, false, atoms);
+        if (!v) v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, true, atoms);
         if (v && chk.holds(*v, false))
-          return std::make_pair(*v, "undetermined coefficients with logarithms of the integrands' "
-                                    "denominators, degree " + std::to_string(deg));
+          return std::make_pair(*v, "undetermined coefficients with logarithms of " + which +
+                                    " degree " + std::to_string(deg));
         return std::nullopt;
       });
       if (u) return u;
     }
+  }
   return std::nullopt;
 }
 
 }  // namespace
 
 Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& deadline,
-                 std::vector<pfaffian::System>& systems) {
+                 std::vector<pfaffian::System>& systems, const GiNaC::exmap& values) {
   Solved s;
   const matching::Pde& first = *pdes[0];
   s.unknown = first.unknown;
@@ -318,18 +346,18 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
       P.push_back(Operator{p->coefficients});
     }
     if (linear && pdes.size() == 1) {  // systems: the compatibility conditions change; use (x, u)
-      Checker wchk{P, A, x, {}};
+      Checker wchk{P, A, x, {}, values};
       if (auto w = particular_of(wchk, deadline)) {
         ex mu = expr::exp_of(w->first);
         std::vector<ex> bmu;
         for (const auto& b : Bv) bmu.push_back(expr::merge_exp(GiNaC::normal(b / mu)));
-        Checker vchk{P, bmu, x, {}};
+        Checker vchk{P, bmu, x, {}, values};
         bool mu_ok = true;
         for (std::size_t a = 0; a < P.size(); ++a)
           mu_ok = mu_ok && expr::vanishes(integrals::apply(P[a], mu, x) - A[a] * mu);
         if (mu_ok) {
           // The invariants of X, for integration along the characteristics on their level sets.
-          auto vinv = integrals::first_integrals(P, x, x.size() - integrals::field_rank(P, x), deadline);
+          auto vinv = integrals::first_integrals(P, x, x.size() - integrals::field_rank(P, x), deadline, values);
           for (auto& inv : vinv) inv.value = tidy(inv.value, x);
           if (auto v = particular_of(vchk, deadline, vinv)) {
             s.implicit = false;
@@ -341,7 +369,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
             }
             s.particular_method = "linear in " + s.unknown.get_name() + ": integrating factor " +
                                   expr::print(mu) + ", then " + v->second;
-            chk = Checker{P, Bv, x, A};
+            chk = Checker{P, Bv, x, A, values};
           }
         }
       }
@@ -364,6 +392,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
     }
   }
   chk.x = x;
+  chk.values = values;
   s.variables = x;
 
   // Rows 0 = f.
@@ -416,7 +445,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
   // Invariants.
   // A time limit keeps what was found (verified below) and reports the rest as missing.
   try {
-    s.invariants = integrals::first_integrals(chk.ops, x, s.expected_invariants, deadline);
+    s.invariants = integrals::first_integrals(chk.ops, x, s.expected_invariants, deadline, values);
   } catch (const Timeout&) {
     s.timed_out = true;
   }
@@ -555,7 +584,8 @@ Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const Solv
     }
   } else if (!pdes.empty()) {
     try {
-      out.solutions.push_back(solve_one(pdes, deadline, out.pfaffian.systems));
+      out.solutions.push_back(solve_one(pdes, deadline, out.pfaffian.systems,
+                                        p.matching.model.parameter_values));
     } catch (const Timeout&) {
       Solved s;
       s.unknown = pdes[0]->unknown;

@@ -6,8 +6,9 @@
 
 namespace idapbc::solution {
 
+// `values`: the parameters' values (some methods depend on a sign in the parameters).
 Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& deadline,
-                 std::vector<pfaffian::System>& systems);
+                 std::vector<pfaffian::System>& systems, const GiNaC::exmap& values = {});
 
 // Kinetic-energy matching solved for the unknowns of M_d, then the
 // potential-energy PDE with the solved M_d. Fills out.kinetic, out.solutions

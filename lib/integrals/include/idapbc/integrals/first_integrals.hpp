@@ -7,7 +7,8 @@
 //   3. reduction to constant coefficients: with a complete set psi of one
 //      X_a, if every X_b psi_k is constant, the invariants of the others
 //      are the linear combinations in the null space;
-//   4. undetermined coefficients (ansatz.hpp), degree raised step by step;
+//   4. undetermined coefficients (ansatz.hpp), degree raised step by step, then
+//      differences of time functions (time_functions.hpp: angles of rotations);
 //   5. multiplier combinations: exact or integrable Pfaffian forms (multipliers.hpp).
 // Only functionally independent ones are kept (Jacobian rank at random points).
 #pragma once
@@ -30,9 +31,10 @@ struct Invariant {
 };
 
 // Up to `wanted` functionally independent common invariants.
+// `values`: the parameters' values, where the choice of a method depends on a sign.
 std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
                                        const std::vector<GiNaC::symbol>& x, std::size_t wanted,
-                                       const Deadline& deadline);
+                                       const Deadline& deadline, const GiNaC::exmap& values = {});
 
 // Rank of the Jacobian of `fs` with respect to `x` at random points.
 std::size_t jacobian_rank(const std::vector<GiNaC::ex>& fs, const std::vector<GiNaC::symbol>& x);
