@@ -18,7 +18,7 @@ set(SRC ${PROJECT_SOURCE_DIR})
 # SymPy derivation.
 file(GLOB shipped_specs ${SRC}/specs/*.yaml)
 file(GLOB unseen_specs ${SRC}/tests/golden/unseen/*.yaml ${SRC}/tests/golden/unseen2/*.yaml
-     ${SRC}/tests/golden/unseen3/*.yaml)
+     ${SRC}/tests/golden/unseen3/*.yaml ${SRC}/tests/golden/unseen4/*.yaml)
 foreach(spec IN LISTS shipped_specs unseen_specs)
   get_filename_component(stem ${spec} NAME_WE)
   add_test(NAME golden.${stem}
@@ -68,6 +68,10 @@ foreach(spec IN LISTS property_regressions)
   add_test(NAME solve.property.${stem}
            COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_solution.py --idapbc ${BIN} ${spec})
 endforeach()
+# A crash that happened in about 1 run in 4: the same spec solved 12 times.
+add_test(NAME repeat.collect_common_factors_recursion
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/repeat.py --idapbc ${BIN}
+                 ${SRC}/tests/property/regressions/collect_common_factors_recursion.yaml)
 
 # Inputs found by the fuzz targets (fuzz/, scripts/fuzz), replayed through
 # the normal binary: exit 0, 1 or 2 within 5 s, never a crash or a hang.

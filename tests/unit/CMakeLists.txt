@@ -8,6 +8,7 @@ add_executable(unit_tests
   pfaffian/test_pfaffian.cpp
   integrals/test_quadrature.cpp integrals/test_ode.cpp integrals/test_ansatz.cpp
   integrals/test_multipliers.cpp integrals/test_time_functions.cpp
+  integrals/test_darboux.cpp
   solution/test_solution.cpp
   control/test_equilibrium.cpp
   emit/test_emit.cpp emit/test_code.cpp)

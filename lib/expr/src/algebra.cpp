@@ -1,9 +1,11 @@
 // Simplification, zero tests and row cleaning (see algebra.hpp).
 #include "idapbc/expr/algebra.hpp"
+
 #include "idapbc/expr/print.hpp"
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -340,10 +342,9 @@ GiNaC::ex split_positive_powers(const GiNaC::ex& e, const std::vector<GiNaC::sym
   return s(e);
 }
 
-std::vector<GiNaC::ex> identity_roots(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars,
-                                      const GiNaC::symbol& t) {
+std::vector<GiNaC::ex> coefficients_in(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars) {
   const GiNaC::ex p = GiNaC::normal(e).numer().expand();
-  GiNaC::exmap rows;  // monomial in vars -> coefficient (a polynomial in t)
+  std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> rows;  // monomial in vars -> coefficient
   const GiNaC::ex terms = GiNaC::is_a<GiNaC::add>(p) ? p : GiNaC::lst{p};
   for (std::size_t i = 0; i < terms.nops(); ++i) {
     GiNaC::ex mono = 1, rest = 1;
@@ -351,10 +352,18 @@ std::vector<GiNaC::ex> identity_roots(const GiNaC::ex& e, const std::vector<GiNa
     for (std::size_t j = 0; j < fs.nops(); ++j) (depends_on(fs.op(j), vars) ? mono : rest) *= fs.op(j);
     rows[mono] += rest;
   }
-  GiNaC::ex g = 0;
+  std::vector<GiNaC::ex> out;
   for (const auto& [mono, c] : rows) {
     const GiNaC::ex cc = c.expand();
-    if (cc.is_zero()) continue;
+    if (!cc.is_zero()) out.push_back(cc);
+  }
+  return out;
+}
+
+std::vector<GiNaC::ex> identity_roots(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars,
+                                      const GiNaC::symbol& t) {
+  GiNaC::ex g = 0;
+  for (const auto& cc : coefficients_in(e, vars)) {
     if (!cc.is_polynomial(t)) return {};
     g = g.is_zero() ? cc : GiNaC::gcd(g, cc);
   }

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/integrals/darboux.hpp"
 #include "idapbc/integrals/multipliers.hpp"
 #include "idapbc/integrals/ode.hpp"
 #include "idapbc/integrals/time_functions.hpp"
@@ -328,6 +329,13 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
       }
     });
   }
+  // 4c. Products of powers of Darboux polynomials (rational invariants such as a cross-ratio).
+  if (!col.done()) attempt([&] {
+    for (const auto& phi : darboux_invariants(darboux_polynomials(ops, x, deadline), x)) {
+      col.offer(phi, "Darboux polynomials: a product of their powers");
+      if (col.done()) break;
+    }
+  });
   // 5. Multiplier combinations (logarithmic, or integrable by the staged method).
   for (const auto& op : ops) {
     if (col.done()) break;

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/integrals/darboux.hpp"
 #include "idapbc/integrals/quadrature.hpp"
 #include "idapbc/integrals/time_functions.hpp"
 #include "solve_one.hpp"
@@ -169,7 +170,12 @@ ex tidy_impl(const ex& phi, const std::vector<symbol>& x) {
     g = coeff_of(p);
   }
   if (!g.is_zero() && !has_var(g)) p = GiNaC::normal(p / g);
-  p = GiNaC::collect_common_factors(p);
+  // GiNaC's collect_common_factors recurses without end (a stack overflow, not an exception)
+  // on some powers with symbolic exponents, such as a^(-k2/k1) next to exp(-k2 log(a)/k1).
+  bool symbolic_exponent = false;
+  for (GiNaC::const_preorder_iterator it = p.preorder_begin(); it != p.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::power>(*it) && !GiNaC::is_a<GiNaC::numeric>(it->op(1))) symbolic_exponent = true;
+  if (!symbolic_exponent) p = GiNaC::collect_common_factors(p);
   if (expr::leading_minus(p)) p = -p;
   return p;
 }
@@ -277,6 +283,15 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
           return std::nullopt;
         }))
       return d;
+  // A sum of logarithms of Darboux polynomials (X_a F = lambda_a F): sum c_k lambda_{k,a} = f_a.
+  if (auto d = attempt([&]() -> Found {
+        auto u = integrals::darboux_particular(integrals::darboux_polynomials(chk.ops, chk.x, deadline),
+                                               chk.rhs, chk.x);
+        if (u && chk.holds(*u, false))
+          return std::make_pair(*u, std::string("a sum of logarithms of Darboux polynomials"));
+        return std::nullopt;
+      }))
+    return d;
   // Logarithms of the factors of the integrands' denominators (log(cos q) for a tan q,
   // log(L0 + L1 q) for a 1/(L0 + L1 q)), and the angles and radii of rotations, at low degree.
   const auto logs = integrals::log_atoms(chk.ops, chk.rhs, chk.x);

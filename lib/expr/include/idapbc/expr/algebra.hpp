@@ -51,6 +51,10 @@ GiNaC::ex merge_powers(const GiNaC::ex& e);
 // then share their atoms: sqrt(x/A) and sqrt(A/x) x become A^(-1/2) x^(1/2), A^(1/2) x^(1/2).
 GiNaC::ex split_positive_powers(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& positive);
 
+// The nonzero coefficients of the numerator of e, expanded, as a polynomial in `vars` (the
+// coefficients are whatever is free of vars): e vanishes identically iff all of them do.
+std::vector<GiNaC::ex> coefficients_in(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars);
+
 // The values t0 of the symbol t (rational in the parameters) for which the polynomial
 // identity e(t0) = 0 holds in the variables `vars`: the roots of the linear factors of the gcd
 // of e's coefficients (as a polynomial in vars). Empty when none is found.

@@ -8,7 +8,8 @@
 //      X_a, if every X_b psi_k is constant, the invariants of the others
 //      are the linear combinations in the null space;
 //   4. undetermined coefficients (ansatz.hpp), degree raised step by step, then
-//      differences of time functions (time_functions.hpp: angles of rotations);
+//      differences of time functions (time_functions.hpp: angles of rotations),
+//      products of powers of Darboux polynomials (darboux.hpp);
 //   5. multiplier combinations: exact or integrable Pfaffian forms (multipliers.hpp).
 // Only functionally independent ones are kept (Jacobian rank at random points).
 #pragma once
