@@ -1,6 +1,7 @@
 // Common invariants of vector fields (see first_integrals.hpp).
 #include "idapbc/integrals/first_integrals.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -157,48 +158,88 @@ std::vector<Invariant> pair_integrals(const Operator& op, const std::vector<symb
       pair_found.push_back(r->value);
     }
   }
-  // Reduction.
-  symbol c("c_level");
-  for (int round = 0; round < 3 && !open.empty() && !pair_found.empty(); ++round) {
+  // Reduction: the other variables of an open pair eliminated one after another on the level
+  // sets psi = c of invariants linear in them (x_k = (c - B)/A), until the pair closes.
+  // A nonzero field has at most n - 1 independent invariants: stop once they are all found.
+  auto complete = [&] {
+    std::vector<ex> vs;
+    for (const auto& inv : out) vs.push_back(inv.value);
+    return vs.size() + 1 >= n && jacobian_rank(vs, x) + 1 >= n;
+  };
+  std::vector<symbol> levels;
+  for (std::size_t k = 0; k < n; ++k) levels.emplace_back("c_level" + std::to_string(k));
+  for (std::size_t round = 0; round < n && !open.empty() && !pair_found.empty(); ++round) {
     std::vector<std::pair<std::size_t, std::size_t>> still;
     bool progress = false;
+    // Each invariant as found, and exponentiated (log z - log y is z/y, linear in z).
+    std::vector<ex> forms;
+    auto add_forms = [&](const ex& psi) {
+      forms.push_back(psi);
+      if (psi.has(GiNaC::log(GiNaC::wild())))
+        forms.push_back(GiNaC::normal(expr::exp_to_power(expr::exp_of(psi))));
+    };
+    for (const ex& psi : pair_found) add_forms(psi);
+    // The pairs with the fewest other variables first (each one found serves the next).
+    auto others_of = [&](const std::pair<std::size_t, std::size_t>& p) {
+      const ex F = op.coefficients[p.second] / op.coefficients[p.first];
+      std::size_t m = 0;
+      for (std::size_t k = 0; k < n; ++k)
+        if (k != p.first && k != p.second && F.has(x[k]) && !is_constant(x[k])) ++m;
+      return m;
+    };
+    std::stable_sort(open.begin(), open.end(),
+                     [&](const auto& a, const auto& b) { return others_of(a) < others_of(b); });
     for (const auto& [i, j] : open) {
       deadline.check();
-      ex F = GiNaC::normal(op.coefficients[j] / op.coefficients[i]);
-      std::vector<std::size_t> others;
-      for (std::size_t k = 0; k < n; ++k)
-        if (k != i && k != j && F.has(x[k]) && !is_constant(x[k])) others.push_back(k);
-      bool done = false;
-      if (others.size() == 1) {
-        const symbol& xk = x[others[0]];
-        // Each invariant as found, and exponentiated (log z - log y is z/y, linear in z).
-        std::vector<ex> forms;
-        for (const ex& psi : pair_found) {
-          forms.push_back(psi);
-          if (psi.has(GiNaC::log(GiNaC::wild())))
-            forms.push_back(GiNaC::normal(expr::exp_to_power(expr::exp_of(psi))));
+      if (complete()) break;
+      ex Fc = GiNaC::normal(op.coefficients[j] / op.coefficients[i]);
+      GiNaC::exmap back, sol;  // level -> invariant; eliminated variable -> its value
+      std::string names;
+      bool closed = false;
+      for (std::size_t step = 0; step < n; ++step) {
+        std::vector<std::size_t> others;
+        for (std::size_t k = 0; k < n; ++k)
+          if (k != i && k != j && Fc.has(x[k]) && !is_constant(x[k])) others.push_back(k);
+        if (others.empty()) {
+          closed = true;
+          break;
         }
-        for (const ex& psi : forms) {
-          if (!psi.has(xk)) continue;
-          ex A = GiNaC::normal(psi.diff(xk));
-          if (A.has(xk) || A.is_zero()) continue;
-          ex B = GiNaC::normal(psi - A * xk);
-          if (B.has(xk)) continue;
-          ex Fc = GiNaC::normal(F.subs(xk == (c - B) / A));
-          bool closed = true;
-          for (std::size_t k = 0; k < n; ++k)
-            if (k != i && k != j && Fc.has(x[k]) && !is_constant(x[k])) closed = false;
-          if (!closed) continue;
-          auto r = ode_first_integral(1, Fc, x[i], x[j]);
-          if (!r) continue;
-          ex phi = r->value.subs(c == psi);
+        bool reduced = false;
+        for (std::size_t k : others) {
+          const symbol& xk = x[k];
+          for (const ex& psi0 : forms) {
+            // psi in the current coordinates (the variables eliminated so far replaced).
+            const ex psi = sol.empty() ? psi0 : GiNaC::normal(psi0.subs(sol, GiNaC::subs_options::no_pattern));
+            if (!psi.has(xk)) continue;
+            const ex A = GiNaC::normal(psi.diff(xk));
+            if (A.has(xk) || A.is_zero()) continue;
+            const ex B = GiNaC::normal(psi - A * xk);
+            if (B.has(xk)) continue;
+            const symbol& c = levels[step];
+            const ex value = (c - B) / A;
+            Fc = GiNaC::normal(Fc.subs(xk == value));
+            for (auto& [v, e] : sol) e = GiNaC::normal(e.subs(xk == value));
+            sol[xk] = value;
+            back[c] = psi0;
+            names += (names.empty() ? "" : ", ") + xk.get_name();
+            reduced = true;
+            break;
+          }
+          if (reduced) break;
+        }
+        if (!reduced) break;
+      }
+      bool done = false;
+      if (closed && !back.empty()) {
+        if (auto r = ode_first_integral(1, Fc, x[i], x[j])) {
+          ex phi = r->value.subs(back, GiNaC::subs_options::no_pattern);
           std::vector<ex> lam;
           for (const auto& v : x) lam.push_back(phi.diff(v));
-          out.push_back({phi, "reduction on " + xk.get_name() + " = (c - B)/A, then closed pair (" +
+          out.push_back({phi, "reduction on " + names + " = (c - B)/A, then closed pair (" +
                                   x[i].get_name() + ", " + x[j].get_name() + "): " + r->method, lam});
           pair_found.push_back(phi);
+          add_forms(phi);
           done = progress = true;
-          break;
         }
       }
       if (!done) still.push_back({i, j});
