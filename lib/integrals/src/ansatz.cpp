@@ -25,7 +25,10 @@ class AtomSpace {
       : x_(x) {
     for (std::size_t i = 0; i < x.size(); ++i)
       if (polynomial[i]) gens_.push_back(x[i]);
-    for (const auto& e : exprs) collect(expr::merge_exp(expr::expand_trig(e)));
+    std::vector<ex> prepared;
+    for (const auto& e : exprs) prepared.push_back(expr::merge_exp(expr::expand_trig(e)));
+    find_exp_bases(prepared);
+    for (const auto& e : prepared) collect(split_exp(e));
     finish();
   }
 
@@ -33,10 +36,9 @@ class AtomSpace {
   const std::vector<symbol>& generators() const { return gens_; }
 
   ex to_atoms(const ex& e) const {
-    ex t = expr::merge_exp(expr::expand_trig(e)).subs(forward_, GiNaC::subs_options::no_pattern);
-    return t;
+    return split_exp(expr::merge_exp(expr::expand_trig(e))).subs(forward_, GiNaC::subs_options::no_pattern);
   }
-  ex from_atoms(const ex& e) const { return e.subs(backward_, GiNaC::subs_options::no_pattern); }
+  ex from_atoms(const ex& e) const { return expr::merge_exp(e.subs(backward_, GiNaC::subs_options::no_pattern)); }
 
   bool supported(const ex& atomized) const {
     // No function of the variables may remain.
@@ -94,6 +96,76 @@ class AtomSpace {
     for (const auto& v : x_)
       if (e.has(v)) return true;
     return false;
+  }
+
+  // Exponentials of one variable with different rational rates, exp(x2) and exp(4 x2), as
+  // integer powers of one atom exp(g x2) (g the rates' gcd; only when all the rates of that
+  // variable have one sign, so that no negative power is needed): exp(x1/2 + 4 x2) is then
+  // exp(x1/2) exp(x2)^4, and exp(x2) times exp(3 x2) meets it.
+  void find_exp_bases(const std::vector<ex>& exprs) {
+    std::vector<std::vector<GiNaC::numeric>> rates(x_.size());
+    for (const auto& e : exprs)
+      for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+        if (!GiNaC::is_a<GiNaC::function>(*it) || GiNaC::ex_to<GiNaC::function>(*it).get_name() != "exp") continue;
+        const ex arg = it->op(0).expand();
+        const ex terms = GiNaC::is_a<GiNaC::add>(arg) ? arg : GiNaC::lst{arg};
+        for (std::size_t t = 0; t < terms.nops(); ++t)
+          for (std::size_t i = 0; i < x_.size(); ++i) {
+            const ex q = terms.op(t).coeff(x_[i], 1);
+            if (GiNaC::is_a<GiNaC::numeric>(q) && !q.is_zero() && (terms.op(t) - q * x_[i]).is_zero())
+              rates[i].push_back(GiNaC::ex_to<GiNaC::numeric>(q));
+          }
+      }
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+      auto& r = rates[i];
+      if (r.size() < 2) continue;
+      bool pos = true, neg = true, distinct = false;
+      GiNaC::numeric g = GiNaC::abs(r[0]);
+      for (const auto& q : r) {
+        pos = pos && q.is_positive();
+        neg = neg && q.is_negative();
+        distinct = distinct || q != r[0];
+        const GiNaC::numeric a = GiNaC::abs(q);
+        g = GiNaC::gcd(g.numer() * a.denom(), a.numer() * g.denom()) / (g.denom() * a.denom());
+      }
+      if (!distinct || !(pos || neg)) continue;
+      // The atom's symbol stands in for exp(g x) at once (GiNaC would turn exp(g x)^k back
+      // into exp(k g x)).
+      const ex rate = neg ? ex(-g) : ex(g);
+      symbol es("e_" + std::to_string(gens_.size()));
+      add_atom(GiNaC::exp(rate * x_[i]), es);
+      pending_.push_back({es, {es, rate * x_[i], 0}});
+      exp_base_[x_[i]] = {rate, es};
+    }
+  }
+
+  ex split_exp(const ex& e) const {
+    if (exp_base_.empty()) return e;
+    if (GiNaC::is_a<GiNaC::function>(e) && GiNaC::ex_to<GiNaC::function>(e).get_name() == "exp") {
+      const ex arg = e.op(0).expand();
+      const ex terms = GiNaC::is_a<GiNaC::add>(arg) ? arg : GiNaC::lst{arg};
+      ex rest = 0, out = 1;
+      for (std::size_t t = 0; t < terms.nops(); ++t) {
+        bool taken = false;
+        for (const auto& [v, base] : exp_base_) {
+          const ex q = terms.op(t).coeff(v, 1);
+          if (!GiNaC::is_a<GiNaC::numeric>(q) || q.is_zero() || !(terms.op(t) - q * v).is_zero()) continue;
+          const ex k = q / base.first;
+          if (!k.info(GiNaC::info_flags::posint)) continue;
+          out *= GiNaC::pow(base.second, k);
+          taken = true;
+          break;
+        }
+        if (!taken) rest += terms.op(t);
+      }
+      return rest.is_zero() ? out : out * GiNaC::exp(rest);
+    }
+    struct Split : GiNaC::map_function {
+      const AtomSpace& space;
+      explicit Split(const AtomSpace& s) : space(s) {}
+      ex operator()(const ex& c) override { return space.split_exp(c); }
+    } split(*this);
+    return e.map(split);
   }
 
   void add_atom(const ex& f, const symbol& s) {
@@ -190,6 +262,7 @@ class AtomSpace {
   std::vector<std::pair<ex, std::tuple<ex, ex, int>>> pending_;
   std::map<ex, std::vector<ex>, GiNaC::ex_is_less> derivs_;
   std::vector<std::pair<ex, ex>> relations_;  // (leading symbol, relation)
+  std::map<ex, std::pair<ex, symbol>, GiNaC::ex_is_less> exp_base_;  // x -> (g, the atom of exp(g x))
   bool ok_ = true;
 };
 

@@ -2,6 +2,7 @@
 #include "idapbc/integrals/darboux.hpp"
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/print.hpp"
 #include "idapbc/integrals/first_integrals.hpp"
 
 namespace idapbc::integrals {
@@ -28,7 +29,7 @@ void factors_of(const ex& p, const std::vector<symbol>& x, std::vector<ex>& out)
   const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
   for (std::size_t i = 0; i < fs.nops(); ++i) {
     const ex b = GiNaC::is_a<GiNaC::power>(fs.op(i)) ? fs.op(i).op(0) : fs.op(i);
-    if (expr::depends_on(b, x)) out.push_back(expr::sign_is_negative(b) ? ex(-b) : b);
+    if (expr::depends_on(b, x)) out.push_back(expr::leading_minus(b) ? ex(-b) : b);
   }
 }
 

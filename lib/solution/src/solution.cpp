@@ -2,6 +2,7 @@
 #include "idapbc/solution/solution.hpp"
 
 #include <chrono>
+#include <string_view>
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/integrals/darboux.hpp"
@@ -581,6 +582,13 @@ std::string Solution::status() const {
   return "solved";
 }
 
+// GiNaC's polynomial gcd gives up on some inputs and term orders (which depend on the run):
+// "heur_gcd: not an integer polynomial". Outside the methods (which then find nothing), in the
+// closure or the compatibility test, the honest answer is "unsolved", not an internal error.
+namespace {
+bool gave_up(const std::runtime_error& e) { return std::string_view(e.what()).find("gcd") != std::string_view::npos; }
+}  // namespace
+
 Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const SolveOptions& options) {
   auto t0 = std::chrono::steady_clock::now();
   Solution out{p, {}, std::nullopt, 0};
@@ -596,19 +604,32 @@ Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const Solv
       s.reason = "time limit reached";
       s.timed_out = true;
       out.solutions.push_back(s);
+    } catch (const std::runtime_error& e) {
+      if (!gave_up(e)) throw;
+      out.solutions.clear();
+      Solved s;
+      s.status = "unsolved";
+      s.reason = std::string("the computer algebra gave up (GiNaC: ") + e.what() + ")";
+      out.solutions.push_back(s);
     }
   } else if (!pdes.empty()) {
-    try {
-      out.solutions.push_back(solve_one(pdes, deadline, out.pfaffian.systems,
-                                        p.matching.model.parameter_values));
-    } catch (const Timeout&) {
+    auto failed = [&](const std::string& reason, bool timed_out) {
       Solved s;
       s.unknown = pdes[0]->unknown;
       s.variables = pdes[0]->variables;
       s.status = "unsolved";
-      s.reason = "time limit reached";
-      s.timed_out = true;
+      s.reason = reason;
+      s.timed_out = timed_out;
       out.solutions.push_back(s);
+    };
+    try {
+      out.solutions.push_back(solve_one(pdes, deadline, out.pfaffian.systems,
+                                        p.matching.model.parameter_values));
+    } catch (const Timeout&) {
+      failed("time limit reached", true);
+    } catch (const std::runtime_error& e) {
+      if (!gave_up(e)) throw;
+      failed(std::string("the computer algebra gave up (GiNaC: ") + e.what() + ")", false);
     }
   }
   out.milliseconds =

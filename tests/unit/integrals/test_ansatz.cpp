@@ -96,3 +96,15 @@ TEST(Ansatz, ParticularWithLogarithmsOfTheDenominators) {
   ASSERT_TRUE(u.has_value());
   EXPECT_TRUE(expr::vanishes((x + 1) * u->diff(x) + y * u->diff(y) - 1 - y)) << *u;
 }
+
+TEST(Ansatz, ExponentialsOfOneVariableShareAnAtom) {
+  // (6 exp(3 y) + 6) u_x - 3 u_y = 3 y exp(x/2 + 4 y) - 3 exp(x/2 + y): u = y exp(x/2 + y)
+  // needs exp(x/2 + 4 y) = exp(x/2) exp(y)^4 (property test, seed 1, problem 824).
+  GiNaC::symbol x("x"), y("y");
+  const std::vector<GiNaC::symbol> xy{x, y};
+  const std::vector<integrals::Operator> ops{{{6 * GiNaC::exp(3 * y) + 6, -3}}};
+  const ex rhs = 3 * y * GiNaC::exp(x / 2 + 4 * y) - 3 * GiNaC::exp(x / 2 + y);
+  auto u = integrals::ansatz_particular(ops, {rhs}, xy, 3, Deadline());
+  ASSERT_TRUE(u);
+  EXPECT_TRUE(expr::vanishes(integrals::apply(ops[0], *u, xy) - rhs)) << *u;
+}
