@@ -21,10 +21,22 @@ constexpr std::size_t kMaxBasis = 90;
 class AtomSpace {
  public:
   // `polynomial` says which variables are also polynomial generators.
-  AtomSpace(const std::vector<symbol>& x, const std::vector<ex>& exprs, const std::vector<bool>& polynomial)
+  // `reciprocals`: polynomials F whose reciprocals 1/F are generators too (their derivative
+  // -F'/F^2 closes over the generators), substituted back before the identities are read.
+  AtomSpace(const std::vector<symbol>& x, const std::vector<ex>& exprs, const std::vector<bool>& polynomial,
+            const std::vector<ex>& reciprocals = {})
       : x_(x) {
     for (std::size_t i = 0; i < x.size(); ++i)
       if (polynomial[i]) gens_.push_back(x[i]);
+    for (const auto& F : reciprocals) {
+      symbol rs("q_" + std::to_string(gens_.size()));
+      gens_.push_back(rs);
+      backward_[rs] = 1 / F;
+      reciprocal_[rs] = 1 / F;
+      std::vector<ex> da;
+      for (const auto& v : x) da.push_back(-rs * rs * F.diff(v));
+      derivs_[rs] = da;
+    }
     std::vector<ex> prepared;
     for (const auto& e : exprs) prepared.push_back(expr::merge_exp(expr::expand_trig(e)));
     find_exp_bases(prepared);
@@ -37,6 +49,10 @@ class AtomSpace {
 
   ex to_atoms(const ex& e) const {
     return split_exp(expr::merge_exp(expr::expand_trig(e))).subs(forward_, GiNaC::subs_options::no_pattern);
+  }
+  // The reciprocal generators replaced by 1/F (an expression in the other generators).
+  ex unreciprocal(const ex& e) const {
+    return reciprocal_.empty() ? e : e.subs(reciprocal_, GiNaC::subs_options::no_pattern);
   }
   ex from_atoms(const ex& e) const { return expr::merge_exp(e.subs(backward_, GiNaC::subs_options::no_pattern)); }
 
@@ -262,7 +278,8 @@ class AtomSpace {
   std::vector<std::pair<ex, std::tuple<ex, ex, int>>> pending_;
   std::map<ex, std::vector<ex>, GiNaC::ex_is_less> derivs_;
   std::vector<std::pair<ex, ex>> relations_;  // (leading symbol, relation)
-  std::map<ex, std::pair<ex, symbol>, GiNaC::ex_is_less> exp_base_;  // x -> (g, the atom of exp(g x))
+  std::map<ex, std::pair<ex, symbol>, GiNaC::ex_is_less> exp_base_;
+  GiNaC::exmap reciprocal_;  // generator -> 1/F  // x -> (g, the atom of exp(g x))
   bool ok_ = true;
 };
 
@@ -337,7 +354,8 @@ std::optional<std::pair<ex, GiNaC::lst>> solve(const std::vector<Operator>& ops,
                                               const std::vector<ex>& rhs,
                                               const std::vector<symbol>& x, int degree,
                                               const Deadline& deadline, bool homogeneous,
-                                              bool angles_polynomial, const std::vector<ex>& extra = {}) {
+                                              bool angles_polynomial, const std::vector<ex>& extra = {},
+                                              const std::vector<ex>& reciprocals = {}) {
   std::vector<ex> all;
   for (const auto& op : ops)
     for (const auto& c : op.coefficients) all.push_back(c);
@@ -356,7 +374,7 @@ std::optional<std::pair<ex, GiNaC::lst>> solve(const std::vector<Operator>& ops,
     }
   if (!angles_polynomial && std::find(polynomial.begin(), polynomial.end(), false) == polynomial.end())
     return std::nullopt;  // no angles: the same as the full basis
-  AtomSpace space(x, all, polynomial);
+  AtomSpace space(x, all, polynomial, reciprocals);
   if (!space.ok()) return std::nullopt;
   std::vector<std::vector<ex>> P(ops.size());
   std::vector<ex> F(ops.size());
@@ -388,7 +406,7 @@ std::optional<std::pair<ex, GiNaC::lst>> solve(const std::vector<Operator>& ops,
       ex Lb = 0;
       for (std::size_t i = 0; i < x.size(); ++i)
         if (!P[a][i].is_zero()) Lb += P[a][i] * space.diff(basis[k], i);
-      ex nd = GiNaC::normal(Lb).numer_denom();
+      ex nd = GiNaC::normal(space.unreciprocal(Lb)).numer_denom();
       num[k] = nd.op(0);
       den[k] = nd.op(1);
       if (!num[k].is_zero()) l = GiNaC::lcm(l, den[k]);
@@ -458,8 +476,9 @@ std::optional<GiNaC::ex> ansatz_particular(const std::vector<Operator>& ops,
                                            const std::vector<GiNaC::ex>& rhs,
                                            const std::vector<GiNaC::symbol>& x, int degree,
                                            const Deadline& deadline, bool angles_polynomial,
-                                           const std::vector<GiNaC::ex>& extra_atoms) {
-  auto r = solve(ops, rhs, x, degree, deadline, false, angles_polynomial, extra_atoms);
+                                           const std::vector<GiNaC::ex>& extra_atoms,
+                                           const std::vector<GiNaC::ex>& reciprocals) {
+  auto r = solve(ops, rhs, x, degree, deadline, false, angles_polynomial, extra_atoms, reciprocals);
   if (!r) return std::nullopt;
   GiNaC::exmap zero;
   for (const auto& c : r->second) zero[c] = 0;
@@ -498,6 +517,43 @@ std::vector<GiNaC::ex> log_atoms(const std::vector<Operator>& ops, const std::ve
       } catch (const std::exception&) {
       }
     }
+  return out;
+}
+
+std::vector<GiNaC::ex> denominator_factors(const std::vector<Operator>& ops, const std::vector<GiNaC::ex>& rhs,
+                                           const std::vector<GiNaC::symbol>& x, std::size_t limit) {
+  std::vector<std::pair<ex, int>> counted;  // factor, in how many denominators
+  for (std::size_t a = 0; a < ops.size() && a < rhs.size(); ++a)
+    for (const auto& P : ops[a].coefficients) {
+      if (P.is_zero() || rhs[a].is_zero()) continue;
+      try {
+        const ex den = GiNaC::normal(rhs[a] / P).denom();
+        if (!expr::depends_on(den, x)) continue;
+        bool polynomial = true;
+        for (const auto& v : x) polynomial = polynomial && den.is_polynomial(v);
+        if (!polynomial) continue;
+        const ex fac = GiNaC::factor(den);
+        const ex fs = GiNaC::is_a<GiNaC::mul>(fac) ? fac : GiNaC::lst{fac};
+        for (std::size_t i = 0; i < fs.nops(); ++i) {
+          const ex b = GiNaC::is_a<GiNaC::power>(fs.op(i)) ? fs.op(i).op(0) : fs.op(i);
+          if (!expr::depends_on(b, x)) continue;
+          bool seen = false;
+          for (auto& [o, n] : counted)
+            if (!expr::depends_on(GiNaC::normal(o / b), x)) {
+              ++n;
+              seen = true;
+              break;
+            }
+          if (!seen) counted.push_back({b, 1});
+        }
+      } catch (const std::exception&) {
+        // GiNaC gave up on this denominator (a heuristic gcd): no candidate from it.
+      }
+    }
+  std::stable_sort(counted.begin(), counted.end(), [](const auto& p, const auto& q) { return p.second > q.second; });
+  std::vector<ex> out;
+  for (const auto& [b, n] : counted)
+    if (out.size() < limit) out.push_back(b);
   return out;
 }
 

@@ -270,6 +270,21 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
       if (u) return u;
     }
   if (auto d = attempt([&] { return reduced_particular(chk, inv); })) return d;
+  // Rational solutions: the reciprocals of the right sides' denominators' factors as
+  // generators too (u = 2 x1 + 2 x1/x3).
+  const auto recips = integrals::denominator_factors(chk.ops, chk.rhs, chk.x);
+  if (!recips.empty())
+    for (int deg = 1; deg <= 3; ++deg) {
+      deadline.check();
+      auto u = attempt([&]() -> Found {
+        auto v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, true, {}, recips);
+        if (v && chk.holds(*v, false))
+          return std::make_pair(*v, "undetermined coefficients with the reciprocals of the factors of "
+                                    "the denominators of R/P, degree " + std::to_string(deg));
+        return std::nullopt;
+      });
+      if (u) return u;
+    }
   // R an invariant and tau a time function (X tau = 1): u = R tau.
   if (chk.ops.size() == 1)
     if (auto d = attempt([&]() -> Found {

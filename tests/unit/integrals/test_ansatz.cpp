@@ -108,3 +108,19 @@ TEST(Ansatz, ExponentialsOfOneVariableShareAnAtom) {
   ASSERT_TRUE(u);
   EXPECT_TRUE(expr::vanishes(integrals::apply(ops[0], *u, xy) - rhs)) << *u;
 }
+
+TEST(Ansatz, ReciprocalsOfTheDenominators) {
+  // A rational particular solution u = 2 x1 + 2 x1/x3 (property test, seed 1, problem 5).
+  GiNaC::symbol x1("x1"), x2("x2"), x3("x3");
+  const std::vector<GiNaC::symbol> xs{x1, x2, x3};
+  const std::vector<integrals::Operator> ops{
+      {{-x1 * x2 - 2 * x1 * x3, -x2 * x2 - x2 * x3, -2 * x2 * x3 - 2 * x3 * x3}}};
+  const ex rhs = (-2 * x1 * x2 * x3 + 2 * x1 * x2 - 4 * x1 * x3 * x3) / x3;
+  const auto recips = integrals::denominator_factors(ops, {rhs}, xs, 1);
+  ASSERT_EQ(recips.size(), 1u);
+  EXPECT_TRUE(expr::vanishes(recips[0] - x3)) << recips[0];  // in all three denominators
+  EXPECT_FALSE(integrals::ansatz_particular(ops, {rhs}, xs, 2, Deadline()));  // no polynomial one
+  auto u = integrals::ansatz_particular(ops, {rhs}, xs, 2, Deadline(), true, {}, recips);
+  ASSERT_TRUE(u);
+  EXPECT_TRUE(expr::vanishes(integrals::apply(ops[0], *u, xs) - rhs)) << *u;
+}

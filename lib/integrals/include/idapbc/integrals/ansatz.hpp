@@ -30,12 +30,19 @@ std::vector<GiNaC::ex> ansatz_invariants(const std::vector<Operator>& ops,
 // exists. Without `angles_polynomial`, variables that occur only inside
 // sin/cos/tan enter through their sines and cosines alone (a smaller basis).
 // `extra_atoms` (such as log(f) for the factors f of the coefficients) join
-// the equation's own atoms.
+// the equation's own atoms; `reciprocals` F (polynomials in x) give generators 1/F, for
+// rational solutions such as x1 + x1/x3.
 std::optional<GiNaC::ex> ansatz_particular(const std::vector<Operator>& ops,
                                            const std::vector<GiNaC::ex>& rhs,
                                            const std::vector<GiNaC::symbol>& x, int degree,
                                            const Deadline& deadline, bool angles_polynomial = true,
-                                           const std::vector<GiNaC::ex>& extra_atoms = {});
+                                           const std::vector<GiNaC::ex>& extra_atoms = {},
+                                           const std::vector<GiNaC::ex>& reciprocals = {});
+
+// The irreducible factors (depending on x) of the denominators of f_a / P_ai, those in the most
+// denominators first, at most `limit`: candidate reciprocals for a rational particular solution.
+std::vector<GiNaC::ex> denominator_factors(const std::vector<Operator>& ops, const std::vector<GiNaC::ex>& rhs,
+                                           const std::vector<GiNaC::symbol>& x, std::size_t limit = 2);
 
 // Candidate logarithmic atoms for a particular solution: log(f) for the
 // irreducible factors f (depending on x) of the denominators of f_a / P_ai,
