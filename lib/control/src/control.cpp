@@ -208,9 +208,11 @@ std::optional<Controller> build_controller(const solution::Solution& s, const De
     Controller c;
     c.reason = "time limit reached while building the controller";
     return c;
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    Controller c;
+    c.reason = std::string("the controller could not be built: ") + e.what();
+    return c;
   }
-  return std::nullopt;
 }
 
 }  // namespace idapbc::control

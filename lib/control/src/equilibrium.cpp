@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "idapbc/core/errors.hpp"
+#include <stdexcept>
+
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/parse.hpp"
 #include "idapbc/expr/print.hpp"
@@ -19,8 +21,14 @@ namespace {
 using GiNaC::ex;
 using Dense = std::vector<std::vector<double>>;
 
+// e at the point. The denominator first: GiNaC's substitution throws on a division by zero
+// (and loses the objects it was building), so a point where e is singular is reported here.
 ex at(const ex& e, const GiNaC::exmap& point) {
-  return GiNaC::normal(e.subs(point, GiNaC::subs_options::no_pattern));
+  const ex nd = GiNaC::normal(e).numer_denom();
+  const ex den = GiNaC::normal(nd.op(1).subs(point, GiNaC::subs_options::no_pattern));
+  if (den.is_zero())
+    throw std::domain_error("the invariant " + expr::print(e) + " is singular at the equilibrium");
+  return GiNaC::normal(nd.op(0).subs(point, GiNaC::subs_options::no_pattern) / den);
 }
 
 GiNaC::exmap merged(const GiNaC::exmap& a, const GiNaC::exmap& b) {

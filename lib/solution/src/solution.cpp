@@ -191,6 +191,30 @@ ex tidy(const ex& phi, const std::vector<symbol>& x) {
   }
 }
 
+// A denominator that depends only on variables which are invariants themselves (zero
+// coefficients: psi in (x cos psi + y sin psi)/sin psi) is a function of invariants: the
+// numerator alone is an invariant as well, and one without the singularity. Checked again
+// with everything else.
+void drop_invariant_denominators(std::vector<integrals::Invariant>& invs, const std::vector<symbol>& x) {
+  std::vector<symbol> others;
+  for (const auto& v : x) {
+    bool invariant = false;
+    for (const auto& inv : invs) invariant = invariant || inv.value.is_equal(v);
+    if (!invariant) others.push_back(v);
+  }
+  if (others.size() == x.size()) return;
+  for (auto& inv : invs) {
+    try {
+      const ex nd = GiNaC::normal(inv.value).numer_denom();
+      if (expr::depends_on(nd.op(1), x) && !expr::depends_on(nd.op(1), others) &&
+          expr::depends_on(nd.op(0), others))
+        inv.value = tidy(nd.op(0), x);
+    } catch (const std::exception&) {
+      // A cosmetic step: the invariant stays as it is.
+    }
+  }
+}
+
 // u_p = int R/P_i dx_i along the characteristics, the other variables
 // eliminated on the level sets of invariants linear in them (Sneddon's
 // reduction): x_k = (c - B)/A from psi = A x_k + B = c, then c = psi.
@@ -481,6 +505,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
     s.timed_out = true;
   }
   for (auto& inv : s.invariants) inv.value = tidy(inv.value, x);
+  drop_invariant_denominators(s.invariants, x);
 
   // Particular solution.
   bool homogeneous = true;
