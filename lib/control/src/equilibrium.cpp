@@ -21,14 +21,25 @@ namespace {
 using GiNaC::ex;
 using Dense = std::vector<std::vector<double>>;
 
-// e at the point. The denominator first: GiNaC's substitution throws on a division by zero
-// (and loses the objects it was building), so a point where e is singular is reported here.
+// e at the point; a division by zero there (GiNaC throws a pole_error) is reported as the
+// expression being singular at the equilibrium.
 ex at(const ex& e, const GiNaC::exmap& point) {
-  const ex nd = GiNaC::normal(e).numer_denom();
-  const ex den = GiNaC::normal(nd.op(1).subs(point, GiNaC::subs_options::no_pattern));
-  if (den.is_zero())
-    throw std::domain_error("the invariant " + expr::print(e) + " is singular at the equilibrium");
-  return GiNaC::normal(nd.op(0).subs(point, GiNaC::subs_options::no_pattern) / den);
+  try {
+    return GiNaC::normal(e.subs(point, GiNaC::subs_options::no_pattern));
+  } catch (const GiNaC::pole_error&) {
+    throw std::domain_error(expr::print(e) + " is singular at the equilibrium");
+  }
+}
+
+// e at the point when only its numeric value is wanted: without a normal form (that of a long
+// Hessian entry, such as one with the angle of a rotation, costs seconds), the normal form only
+// where the plain substitution meets 0/0.
+ex at_for_numbers(const ex& e, const GiNaC::exmap& point) {
+  try {
+    return e.subs(point, GiNaC::subs_options::no_pattern);
+  } catch (const GiNaC::pole_error&) {
+    return at(e, point);
+  }
 }
 
 GiNaC::exmap merged(const GiNaC::exmap& a, const GiNaC::exmap& b) {
@@ -223,7 +234,7 @@ Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline&
   for (std::size_t j = 0; j < k; ++j) Ea += eq.a[j] * s.invariants[j];
   std::vector<std::vector<ex>> H = hessian(Ea, s.coordinates);
   for (auto& row : H)
-    for (ex& h : row) h = at(h, s.point);
+    for (ex& h : row) h = at_for_numbers(h, s.point);
   auto B = numeric(H, s.parameters);
   auto J = numeric(Jx, merged(s.point, s.parameters));
   if (!B || !J) {
@@ -300,7 +311,10 @@ void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC
   e.grad_zero = zero;
   auto H = hessian(H_d, x);
   for (auto& row : H)
-    for (ex& h : row) h = at(h, point);
+    for (ex& h : row) {
+      deadline.check();
+      h = at_for_numbers(h, point);
+    }
   auto B = numeric(H, parameters);
   if (B) {
     e.eigenvalues = model::eigenvalues(*B);
