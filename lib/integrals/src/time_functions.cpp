@@ -22,8 +22,6 @@ bool is_log(const ex& e) {
   return is_ex_the_function(e, log);
 }
 
-bool depends_on_any(const ex& e, const std::vector<symbol>& x) { return expr::depends_on(e, x); }
-
 // The sign of an expression in the parameters alone: at the parameters' values when they
 // make it a number, else at random positive values of them (physical constants); -1 or +1
 // when it is the same at every point, 0 otherwise.
@@ -89,7 +87,7 @@ std::optional<Affine> affine_pair(const ex& Pi, const ex& Pj, const symbol& xi, 
     cj = E.coeff(xj, 1);
     if (ci.has(xj)) return false;  // an x_i x_j term
     c0 = E.coeff(xi, 0).coeff(xj, 0);
-    return !depends_on_any(ci, x) && !depends_on_any(cj, x) && !depends_on_any(c0, x);
+    return !expr::depends_on(ci, x) && !expr::depends_on(cj, x) && !expr::depends_on(c0, x);
   };
   if (!split(Pi, r.a, r.b, r.e) || !split(Pj, r.c, r.d, r.f)) return std::nullopt;
   return r;
@@ -100,7 +98,7 @@ class Candidates {
   Candidates(const Operator& op, const std::vector<symbol>& x) : op_(op), x_(x) {}
 
   void offer(ex psi, const std::string& origin) {
-    if (out_.size() >= kMaxTimeFunctions || !depends_on_any(psi, x_)) return;
+    if (out_.size() >= kMaxTimeFunctions || !expr::depends_on(psi, x_)) return;
     try {
       // psi = k log F (k free of x): log F, with the rate divided by k.
       ex k = 1;
@@ -115,7 +113,7 @@ class Candidates {
             rest *= psi.op(i);
           }
         }
-        if (logs == 1 && !depends_on_any(rest, x_)) {
+        if (logs == 1 && !expr::depends_on(rest, x_)) {
           psi = lg;
           k = rest;
         }

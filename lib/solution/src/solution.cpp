@@ -281,34 +281,37 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
       return std::nullopt;
     }
   };
-  if (auto d = attempt([&] { return direct_particular(chk); })) return d;
-  // Angles through sin/cos only first (a smaller basis), then with polynomial terms too.
-  for (bool angles_polynomial : {false, true})
-    for (int deg = 1; deg <= 4; ++deg) {
+  // Undetermined coefficients at degrees 1..max_degree, each degree in the given angle modes
+  // (sin/cos only, or polynomial terms too), with extra atoms and reciprocals; checked.
+  auto ansatz = [&](int max_degree, std::initializer_list<bool> modes, const std::vector<ex>& atoms,
+                    const std::vector<ex>& recips, const std::string& label) -> Found {
+    for (int deg = 1; deg <= max_degree; ++deg) {
       deadline.check();
       auto u = attempt([&]() -> Found {
-        auto v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, angles_polynomial);
-        if (v && chk.holds(*v, false)) return std::make_pair(*v, "undetermined coefficients, degree " + std::to_string(deg));
+        for (bool angles_polynomial : modes) {
+          auto v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, angles_polynomial,
+                                                atoms, recips);
+          if (v && chk.holds(*v, false)) return std::make_pair(*v, label + "degree " + std::to_string(deg));
+        }
         return std::nullopt;
       });
       if (u) return u;
     }
+    return std::nullopt;
+  };
+  if (auto d = attempt([&] { return direct_particular(chk); })) return d;
+  // Angles through sin/cos only first (a smaller basis), then with polynomial terms too.
+  for (bool angles_polynomial : {false, true})
+    if (auto u = ansatz(4, {angles_polynomial}, {}, {}, "undetermined coefficients, ")) return u;
   if (auto d = attempt([&] { return reduced_particular(chk, inv); })) return d;
   // Rational solutions: the reciprocals of the right sides' denominators' factors as
   // generators too (u = 2 x1 + 2 x1/x3).
   const auto recips = integrals::denominator_factors(chk.ops, chk.rhs, chk.x);
   if (!recips.empty())
-    for (int deg = 1; deg <= 3; ++deg) {
-      deadline.check();
-      auto u = attempt([&]() -> Found {
-        auto v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, true, {}, recips);
-        if (v && chk.holds(*v, false))
-          return std::make_pair(*v, "undetermined coefficients with the reciprocals of the factors of "
-                                    "the denominators of R/P, degree " + std::to_string(deg));
-        return std::nullopt;
-      });
-      if (u) return u;
-    }
+    if (auto u = ansatz(3, {true}, {}, recips,
+                        "undetermined coefficients with the reciprocals of the factors of the "
+                        "denominators of R/P, "))
+      return u;
   // R an invariant and tau a time function (X tau = 1): u = R tau.
   if (chk.ops.size() == 1)
     if (auto d = attempt([&]() -> Found {
@@ -345,20 +348,10 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
   for (int pass = 0; pass < 2; ++pass) {
     const auto& atoms = pass == 0 ? logs : with_angles;
     if (atoms.empty() || (pass == 1 && with_angles.size() == logs.size())) continue;
-    const std::string which = pass == 0 ? "the integrands' denominators,"
-                                        : "the integrands' denominators and of rotations, and angles,";
-    for (int deg = 1; deg <= 2; ++deg) {
-      deadline.check();
-      auto u = attempt([&]() -> Found {
-        auto v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, false, atoms);
-        if (!v) v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, true, atoms);
-        if (v && chk.holds(*v, false))
-          return std::make_pair(*v, "undetermined coefficients with logarithms of " + which +
-                                    " degree " + std::to_string(deg));
-        return std::nullopt;
-      });
-      if (u) return u;
-    }
+    const std::string which = pass == 0 ? "the integrands' denominators, "
+                                        : "the integrands' denominators and of rotations, and angles, ";
+    if (auto u = ansatz(2, {false, true}, atoms, {}, "undetermined coefficients with logarithms of " + which))
+      return u;
   }
   return std::nullopt;
 }
