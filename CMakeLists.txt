@@ -8,6 +8,7 @@ project(idapbc VERSION 0.1.0 LANGUAGES CXX)
 option(IDAPBC_BUILD_TESTS "Build the test suite" ON)
 option(IDAPBC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(IDAPBC_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments every library)" OFF)
+option(IDAPBC_STATIC_CAS "Link GiNaC, CLN and GMP statically into non-PIE executables" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,6 +26,24 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Odeint
+# GiNaC orders terms by hash values seeded with the addresses of its type descriptors. In a
+# shared library those move with every run (ASLR), and so did our output; linked statically
+# into a non-PIE executable they are fixed at link time, so every run of a binary gives the
+# same answer byte for byte (tests/golden/determinism.py). It also starts faster (no dynamic
+# relocation of GiNaC's symbols). Debian ships the archives in libginac-dev and libcln-dev.
+find_library(IDAPBC_GINAC_A NAMES libginac.a)
+find_library(IDAPBC_CLN_A NAMES libcln.a)
+find_library(IDAPBC_GMP_A NAMES libgmp.a)
+add_library(idapbc_cas INTERFACE)
+if(IDAPBC_STATIC_CAS AND NOT IDAPBC_FUZZ AND IDAPBC_GINAC_A AND IDAPBC_CLN_A AND IDAPBC_GMP_A)
+  target_include_directories(idapbc_cas INTERFACE ${GINAC_INCLUDE_DIRS} ${CLN_INCLUDE_DIRS})
+  target_link_libraries(idapbc_cas INTERFACE ${IDAPBC_GINAC_A} ${IDAPBC_CLN_A} ${IDAPBC_GMP_A}
+                        ${CMAKE_DL_LIBS})
+  add_link_options(-no-pie)
+  message(STATUS "idapbc: GiNaC, CLN and GMP linked statically (non-PIE executables)")
+else()
+  target_link_libraries(idapbc_cas INTERFACE PkgConfig::GINAC PkgConfig::CLN)
+endif()
 if(TARGET yaml-cpp::yaml-cpp)
   set(IDAPBC_YAML yaml-cpp::yaml-cpp)
 else()
@@ -54,7 +73,7 @@ idapbc_stage(core SOURCES lib/core/src/error.cpp lib/core/src/suggest.cpp
 idapbc_stage(expr SOURCES lib/expr/src/symbol_table.cpp lib/expr/src/parse.cpp
              lib/expr/src/algebra.cpp lib/expr/src/tex_name.cpp lib/expr/src/print.cpp
              lib/expr/src/trig.cpp lib/expr/src/cse.cpp lib/expr/src/compile.cpp
-             DEPS idapbc::core PkgConfig::GINAC PkgConfig::CLN)
+             DEPS idapbc::core idapbc_cas)
 idapbc_stage(spec SOURCES lib/spec/src/source.cpp lib/spec/src/read_spec.cpp
              DEPS idapbc::expr ${IDAPBC_YAML})
 idapbc_stage(model SOURCES lib/model/src/build_model.cpp lib/model/src/checks.cpp

@@ -1,14 +1,18 @@
 // A cooperative time limit: long loops call check(), which throws Timeout
-// once the deadline has passed; the solver catches it and reports what it has.
+// once the deadline has passed; the stage that catches it keeps what it has
+// and says which stage reached the limit.
+//
+// Timeout is deliberately not a std::exception: a method that catches what the
+// computer algebra throws (std::runtime_error, std::logic_error, ...) must never
+// turn a time limit into "this method found nothing".
 #pragma once
 
 #include <chrono>
-#include <stdexcept>
 
 namespace idapbc {
 
-struct Timeout : std::runtime_error {
-  Timeout() : std::runtime_error("time limit reached") {}
+struct Timeout {
+  const char* what() const noexcept { return "time limit reached"; }
 };
 
 class Deadline {
