@@ -26,23 +26,29 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Odeint
+# The stages need GiNaC's and CLN's headers; each executable chooses how it links them.
+add_library(idapbc_cas INTERFACE)
+target_include_directories(idapbc_cas INTERFACE ${GINAC_INCLUDE_DIRS} ${CLN_INCLUDE_DIRS})
+add_library(idapbc_cas_shared INTERFACE)
+target_link_libraries(idapbc_cas_shared INTERFACE PkgConfig::GINAC PkgConfig::CLN)
 # GiNaC orders terms by hash values seeded with the addresses of its type descriptors. In a
 # shared library those move with every run (ASLR), and so did our output; linked statically
-# into a non-PIE executable they are fixed at link time, so every run of a binary gives the
+# into a non-PIE executable they are fixed at link time, so every run of the binary gives the
 # same answer byte for byte (tests/golden/determinism.py). It also starts faster (no dynamic
 # relocation of GiNaC's symbols). Debian ships the archives in libginac-dev and libcln-dev.
+# Only the CLI links them so: the unit tests build GiNaC objects in static initializers, which
+# must run after GiNaC's and CLN's own (guaranteed only when those are shared libraries).
 find_library(IDAPBC_GINAC_A NAMES libginac.a)
 find_library(IDAPBC_CLN_A NAMES libcln.a)
 find_library(IDAPBC_GMP_A NAMES libgmp.a)
-add_library(idapbc_cas INTERFACE)
+add_library(idapbc_cas_cli INTERFACE)
 if(IDAPBC_STATIC_CAS AND NOT IDAPBC_FUZZ AND IDAPBC_GINAC_A AND IDAPBC_CLN_A AND IDAPBC_GMP_A)
-  target_include_directories(idapbc_cas INTERFACE ${GINAC_INCLUDE_DIRS} ${CLN_INCLUDE_DIRS})
-  target_link_libraries(idapbc_cas INTERFACE ${IDAPBC_GINAC_A} ${IDAPBC_CLN_A} ${IDAPBC_GMP_A}
+  target_link_libraries(idapbc_cas_cli INTERFACE ${IDAPBC_GINAC_A} ${IDAPBC_CLN_A} ${IDAPBC_GMP_A}
                         ${CMAKE_DL_LIBS})
-  add_link_options(-no-pie)
-  message(STATUS "idapbc: GiNaC, CLN and GMP linked statically (non-PIE executables)")
+  target_link_options(idapbc_cas_cli INTERFACE -no-pie)
+  message(STATUS "idapbc: the CLI links GiNaC, CLN and GMP statically (non-PIE)")
 else()
-  target_link_libraries(idapbc_cas INTERFACE PkgConfig::GINAC PkgConfig::CLN)
+  target_link_libraries(idapbc_cas_cli INTERFACE idapbc_cas_shared)
 endif()
 if(TARGET yaml-cpp::yaml-cpp)
   set(IDAPBC_YAML yaml-cpp::yaml-cpp)
@@ -91,6 +97,7 @@ idapbc_stage(integrals SOURCES lib/integrals/src/quadrature.cpp lib/integrals/sr
 idapbc_stage(solution SOURCES lib/solution/src/solution.cpp lib/solution/src/mechanical.cpp
              DEPS idapbc::integrals)
 idapbc_stage(control SOURCES lib/control/src/control.cpp lib/control/src/equilibrium.cpp
+             lib/control/src/definite.cpp
              DEPS idapbc::solution)
 idapbc_stage(simulate SOURCES lib/simulate/src/simulate.cpp
              DEPS idapbc::control Boost::headers)
@@ -102,7 +109,7 @@ idapbc_stage(pipeline SOURCES lib/pipeline/src/pipeline.cpp
 
 add_executable(idapbc apps/idapbc/main.cpp apps/idapbc/batch.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(idapbc PRIVATE idapbc::pipeline CLI11::CLI11 Threads::Threads idapbc_warnings)
+target_link_libraries(idapbc PRIVATE idapbc::pipeline idapbc_cas_cli CLI11::CLI11 Threads::Threads idapbc_warnings)
 target_compile_definitions(idapbc PRIVATE IDAPBC_VERSION="${PROJECT_VERSION}")
 set_target_properties(idapbc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/apps/idapbc)
 

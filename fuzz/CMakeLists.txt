@@ -14,7 +14,7 @@ target_link_options(idapbc_warnings INTERFACE ${IDAPBC_FUZZ_SANITIZERS})
 # idapbc_fuzz_target(NAME DEPS...): fuzz/NAME.cpp -> fuzz_NAME.
 function(idapbc_fuzz_target name)
   add_executable(fuzz_${name} ${name}.cpp sanitizer_options.cpp)
-  target_link_libraries(fuzz_${name} PRIVATE ${ARGN} idapbc_warnings)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN} idapbc_cas_shared idapbc_warnings)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

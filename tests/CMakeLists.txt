@@ -19,6 +19,10 @@ set(SRC ${PROJECT_SOURCE_DIR})
 file(GLOB shipped_specs ${SRC}/specs/*.yaml)
 file(GLOB unseen_specs ${SRC}/tests/golden/unseen/*.yaml ${SRC}/tests/golden/unseen2/*.yaml
      ${SRC}/tests/golden/unseen3/*.yaml ${SRC}/tests/golden/unseen4/*.yaml)
+# Designs where the controller's certificate must fail (issue 12): indefinite M_d, a saddle-
+# making Phi, a nearly singular minimum. Checked like the others, and by batch (expect).
+file(GLOB trust_specs ${SRC}/tests/golden/trust/*.yaml)
+list(APPEND unseen_specs ${trust_specs})
 foreach(spec IN LISTS shipped_specs unseen_specs)
   get_filename_component(stem ${spec} NAME_WE)
   add_test(NAME golden.${stem}
@@ -47,9 +51,10 @@ add_test(NAME schema COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/schema/validate.py --
 
 # The batch regression over every shipped spec (expect blocks checked).
 add_test(NAME batch.specs COMMAND ${BIN} batch ${SRC}/specs --jobs 2 --junit ${CMAKE_BINARY_DIR}/batch_specs.xml)
+add_test(NAME batch.trust COMMAND ${BIN} batch ${SRC}/tests/golden/trust --jobs 2)
 
 add_test(NAME cli COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/cli/test_cli.py --idapbc ${BIN}
-                          --specs ${SRC}/specs)
+                          --specs ${SRC}/specs --trust ${SRC}/tests/golden/trust)
 if(EXISTS ${SRC}/tests/errors/run_errors.py)
   add_test(NAME errors COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/errors/run_errors.py --idapbc ${BIN}
                                --dir ${SRC}/tests/errors)

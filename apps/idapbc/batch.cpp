@@ -32,6 +32,7 @@ struct Outcome {
   int exit_code = -1;
   int invariants = -1;
   std::string verified;  // yes, no, or "-"
+  std::string controller = "-";  // assigned, not assigned, or "-" (no equilibrium asked for)
   double seconds = 0;
   bool pass = false;
   std::string failure;   // why not
@@ -125,6 +126,9 @@ Outcome run_one(const BatchOptions& o, const std::string& file, const fs::path& 
   } else {
     r.verified = "-";
   }
+  // The controller's certificate: assigned, not assigned, or none asked for / none built.
+  if (j.contains("equilibrium") && j["equilibrium"].is_object() && j["equilibrium"].contains("x"))
+    r.controller = j["equilibrium"].value("assignable", false) ? "assigned" : "not assigned";
   // The expectation: the spec's expect block, else "a result, no error".
   if (j.contains("expect") && j["expect"].is_object()) {
     const auto& e = j["expect"];
@@ -133,6 +137,9 @@ Outcome run_one(const BatchOptions& o, const std::string& file, const fs::path& 
       why.push_back(fmt::format("expected status {}, got {}", e["status"].get<std::string>(), r.status));
     if (e.contains("invariants") && e["invariants"].get<int>() != r.invariants)
       why.push_back(fmt::format("expected {} invariants, got {}", e["invariants"].get<int>(), r.invariants));
+    if (e.contains("assignable") && (e["assignable"].get<bool>() ? "assigned" : "not assigned") != r.controller)
+      why.push_back(fmt::format("expected the equilibrium {}, got {}",
+                                e["assignable"].get<bool>() ? "assigned" : "not assigned", r.controller));
     for (const auto& w : why) r.failure += (r.failure.empty() ? "" : "; ") + w;
   } else if (r.exit_code != 0 && r.exit_code != 1) {
     r.failure = fmt::format("exit status {}", r.exit_code);
@@ -213,13 +220,13 @@ int run_batch(const BatchOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::size_t failed = 0;
-  std::cout << fmt::format("{:<28} {:<12} {:>10} {:>8} {:>10}  {}\n", "spec", "status", "invariants", "verified",
-                           "time (ms)", "result");
+  std::cout << fmt::format("{:<28} {:<12} {:>10} {:>8} {:<12} {:>10}  {}\n", "spec", "status", "invariants",
+                           "verified", "controller", "time (ms)", "result");
   for (const auto& r : results) {
     failed += r.pass ? 0 : 1;
-    std::cout << fmt::format("{:<28} {:<12} {:>10} {:>8} {:>10.0f}  {}\n", r.name, r.status,
-                             r.invariants < 0 ? "-" : std::to_string(r.invariants), r.verified, r.seconds * 1000,
-                             r.pass ? "ok" : "FAIL");
+    std::cout << fmt::format("{:<28} {:<12} {:>10} {:>8} {:<12} {:>10.0f}  {}\n", r.name, r.status,
+                             r.invariants < 0 ? "-" : std::to_string(r.invariants), r.verified, r.controller,
+                             r.seconds * 1000, r.pass ? "ok" : "FAIL");
   }
   std::cout << fmt::format("{} specs, {} passed, {} failed, {:.1f} s with {} job{}\n", results.size(),
                            results.size() - failed, failed, seconds, jobs, jobs == 1 ? "" : "s");

@@ -33,6 +33,7 @@ struct Options {
   bool standalone = false;
   double timeout = 60;
   std::string emit = "controller";  // solve: the last stage to run
+  std::string expire_at;             // tests: the stage that starts with its time limit passed
   double memory_mib = 2048;          // address-space limit; 0: none
   // simulate
   double t_end = 300;
@@ -132,12 +133,19 @@ class Watchdog {
   bool done_ = false;
 };
 
+idapbc::Stage expire_stage(const std::string& name) {
+  if (name == "kinetic") return idapbc::Stage::kinetic;
+  if (name == "solve") return idapbc::Stage::solve;
+  if (name == "controller") return idapbc::Stage::controller;
+  return idapbc::Stage::none;
+}
+
 int run_solve(const Options& o) {
   if (o.emit == "pdes" || o.emit == "pfaffian") return run_pdes(o);
   Watchdog watchdog(o.timeout, o);
   const auto source = idapbc::spec::read_source(o.spec);
-  const auto result =
-      idapbc::pipeline::run_solve(source, idapbc::Deadline(o.timeout), o.emit == "controller");
+  const auto result = idapbc::pipeline::run_solve(source, idapbc::Deadline(o.timeout), o.emit == "controller",
+                                                  expire_stage(o.expire_at));
   const auto& sol = result.solution;
   for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
   std::string text;
@@ -154,13 +162,19 @@ int run_solve(const Options& o) {
                                        : idapbc::emit::Language::matlab;
     return write_output(o, idapbc::emit::controller_code(sol, *c, lang));
   }
-  if (o.format == "json") text = idapbc::emit::solution_json(sol, result.controller).dump(2);
+  if (result.controller)
+    for (const auto& w : result.controller->warnings) std::cerr << w.format() << "\n";
+  if (o.format == "json") text = idapbc::emit::solution_json(sol, result.controller, result.limit).dump(2);
   else if (o.format == "latex") text = idapbc::emit::solution_latex(sol, o.standalone, result.controller);
-  else text = idapbc::emit::solution_text(sol, result.controller);
+  else text = idapbc::emit::solution_text(sol, result.controller, result.limit);
   int rc = write_output(o, text);
   if (rc != 0) return rc;
-  if (sol.timed_out()) return code(ExitCode::timeout);
-  return sol.status() == "solved" ? code(ExitCode::ok) : code(ExitCode::not_solved);
+  if (result.limit != idapbc::Stage::none) {
+    std::cerr << o.spec << ": error[timeout]: the time limit of " << o.timeout << " s was reached in the "
+              << idapbc::emit::stage_name(result.limit) << " stage; what was found before it is reported\n";
+    return code(ExitCode::timeout);
+  }
+  return result.complete(o.emit == "controller") ? code(ExitCode::ok) : code(ExitCode::not_solved);
 }
 
 int run_simulate(const Options& o) {
@@ -170,6 +184,11 @@ int run_simulate(const Options& o) {
   const auto result = idapbc::pipeline::run_solve(source, deadline, true);
   const auto& sol = result.solution;
   for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
+  if (result.limit != idapbc::Stage::none) {
+    std::cerr << o.spec << ": error[timeout]: the time limit of " << o.timeout << " s was reached in the "
+              << idapbc::emit::stage_name(result.limit) << " stage, before the simulation\n";
+    return code(ExitCode::timeout);
+  }
   const auto& c = result.controller;
   if (!c || !c->chosen) {
     std::string why = !c ? "the matching PDEs have no complete solution (status " + sol.status() + ")"
@@ -262,6 +281,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   solve->add_option("--emit", o.emit, "Stop after this stage: pdes, pfaffian, solution, controller")
       ->check(CLI::IsMember({"pdes", "pfaffian", "solution", "controller"}));
+  // For the tests of the time limit in each stage; not in --help.
+  solve->add_option("--expire-at", o.expire_at, "Start this stage with its time limit passed")
+      ->check(CLI::IsMember({"kinetic", "solve", "controller"}))
+      ->group("");
 
   CLI::App* sim = app.add_subcommand(
       "simulate", "Integrate the closed loop from a perturbation of x*; CSV, SVG and a summary");

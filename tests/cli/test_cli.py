@@ -16,6 +16,7 @@ import unittest
 
 BIN = None
 SPECS = None
+TRUST = None
 
 
 def run(*args, stdin=None, cwd=None):
@@ -28,6 +29,18 @@ def run(*args, stdin=None, cwd=None):
 
 def shipped():
     return sorted(os.path.join(SPECS, f) for f in os.listdir(SPECS) if f.endswith(".yaml"))
+
+
+def trust_specs(assignable):
+    """tests/golden/trust specs whose `expect: {assignable: ...}` is the given value."""
+    import yaml
+    out = []
+    for f in sorted(os.listdir(TRUST)):
+        if f.endswith(".yaml"):
+            with open(os.path.join(TRUST, f)) as fh:
+                if (yaml.safe_load(fh).get("expect") or {}).get("assignable") is assignable:
+                    out.append(os.path.join(TRUST, f))
+    return out
 
 
 class Cli(unittest.TestCase):
@@ -226,10 +239,105 @@ class Cli(unittest.TestCase):
                           "minimum", p.stderr)
 
 
+    # Issue 12: no certificate, no code and no simulation; exit 1 from solve.
+    def test_no_code_or_simulation_without_a_certificate(self):
+        specs = trust_specs(False)
+        self.assertGreaterEqual(len(specs), 4)
+        for spec in specs:
+            p = run("solve", spec, "--format", "json")
+            self.assertEqual(p.returncode, 1, spec)
+            self.assertIs(json.loads(p.stdout)["equilibrium"]["assignable"], False, spec)
+            for fmt in ("c", "python", "matlab"):
+                p = run("solve", spec, "--format", fmt)
+                self.assertEqual(p.returncode, 1, spec)
+                self.assertEqual(p.stdout, "", spec)
+                self.assertIn("error[no_controller]: no controller to emit: ", p.stderr)
+            with tempfile.TemporaryDirectory() as d:
+                p = run("simulate", spec, "--t-end", "1", cwd=d)
+                self.assertEqual(p.returncode, 1, spec)
+                self.assertIn("error[no_controller]: nothing to simulate: ", p.stderr)
+                self.assertEqual(os.listdir(d), [], spec)
+
+    def test_certified_designs_emit_code(self):
+        for spec in trust_specs(True):
+            p = run("solve", spec, "--format", "c")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("_u(const double *x, const double *p, double *u)", p.stdout)
+
+    # Exit 0 only when solved and, where the spec gives x*, assigned (SPEC.md).
+    def test_exit_status_follows_the_certificate(self):
+        p = run("solve", os.path.join(SPECS, "maglev.yaml"), "--format", "json")
+        j = json.loads(p.stdout)
+        self.assertEqual(j["status"], "solved")
+        self.assertIs(j["equilibrium"]["assignable"], False)
+        self.assertEqual(p.returncode, 1)
+        self.assertEqual(run("solve", os.path.join(SPECS, "mems_switch.yaml")).returncode, 0)
+        # without the controller stage the solution alone decides
+        p = run("solve", os.path.join(SPECS, "maglev.yaml"), "--emit", "solution")
+        self.assertEqual(p.returncode, 0, p.stderr)
+
+    # A time limit in any stage: exit 3, the stage named, what was found before it kept.
+    def test_time_limit_in_each_stage(self):
+        cases = [("pendubot.yaml", "kinetic", "kinetic-energy matching"),
+                 ("pendubot_pe.yaml", "solve", "solution"),
+                 ("mems_switch.yaml", "solve", "solution"),
+                 ("mems_switch.yaml", "controller", "controller"),
+                 ("pendubot.yaml", "controller", "controller")]
+        for spec, stage, name in cases:
+            p = run("solve", os.path.join(SPECS, spec), "--format", "json", "--expire-at", stage)
+            self.assertEqual(p.returncode, 3, (spec, stage, p.stderr))
+            j = json.loads(p.stdout)
+            self.assertEqual(j["time_limit_reached"], name, (spec, stage))
+            self.assertIn(f"error[timeout]: the time limit of 60 s was reached in the {name} stage",
+                          p.stderr)
+            self.assertTrue(j["pdes"], (spec, stage))  # the derived PDEs are kept
+            if stage == "kinetic":
+                self.assertTrue(j["kinetic"]["conditions"])  # so are the KE conditions
+                self.assertEqual(j["kinetic"]["status"], "unsolved")
+            if stage == "controller":
+                self.assertEqual(j["status"], "solved")  # and the verified solution
+                self.assertTrue(all(s["verified"] for s in j["solutions"]))
+                self.assertNotIn("controller", j)
+        # a real limit, not an injected one: a time limit, never "no first integral"
+        p = run("solve", os.path.join(SPECS, "pendubot.yaml"), "--timeout", "0.005")
+        self.assertEqual(p.returncode, 3, p.stdout)
+        self.assertIn("time limit", p.stdout)
+        self.assertNotIn("no first integral", p.stdout)
+
+    # A parameter named like an internal symbol (xi1, C) changes nothing but names.
+    def test_parameter_names_never_collide_with_internal_ones(self):
+        import yaml
+        with open(os.path.join(SPECS, "mems_switch.yaml")) as fh:
+            text = fh.read()
+        spec = yaml.safe_load(text)
+        victim = sorted(spec["parameters"])[0]
+        base = json.loads(run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--format",
+                              "json").stdout)
+        with tempfile.TemporaryDirectory() as d:
+            for new in ("xi1", "C"):
+                import re
+                renamed = re.sub(rf"\b{victim}\b", new, text)
+                path = os.path.join(d, "renamed.yaml")
+                with open(path, "w") as fh:
+                    fh.write(renamed)
+                p = run("solve", path, "--format", "json")
+                j = json.loads(p.stdout)
+                self.assertEqual(p.returncode, 0, p.stderr)
+                self.assertEqual(j["status"], base["status"])
+                self.assertEqual(j["equilibrium"]["assignable"], base["equilibrium"]["assignable"])
+                for a, b in zip(j["equilibrium"]["hessian_eigenvalues"],
+                                base["equilibrium"]["hessian_eigenvalues"]):
+                    self.assertAlmostEqual(a, b, delta=1e-9 * max(1, abs(b)))
+                names = {i["name"] for i in j["equilibrium"]["invariants_at_x"]}
+                declared = set(yaml.safe_load(renamed)["parameters"]) | set(spec["states"])
+                self.assertFalse(names & declared, names)
+
+
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
     ap.add_argument("--idapbc", required=True)
     ap.add_argument("--specs", required=True)
+    ap.add_argument("--trust", required=True)
     a, rest = ap.parse_known_args()
-    BIN, SPECS = os.path.abspath(a.idapbc), os.path.abspath(a.specs)
+    BIN, SPECS, TRUST = os.path.abspath(a.idapbc), os.path.abspath(a.specs), os.path.abspath(a.trust)
     unittest.main(argv=[sys.argv[0], *rest])

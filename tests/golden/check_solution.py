@@ -1304,6 +1304,48 @@ class ControllerCheck:
                  f"{[mpmath.nstr(v, 6) for v in ev]} agree with the JSON")
         return True
 
+    # -- not assignable with the spec's own Phi: confirm that this Phi fails
+    def user_phi_fails(self, g, apps, eqj):
+        rep, cs = self.rep, self.cs
+        if len(apps) != 1 or not isinstance(eqj.get("Phi"), str):
+            rep.note("the spec's Phi: claim not re-checked (no single Phi application)")
+            return "not assignable (spec's Phi, skipped)"
+        invs = list(apps[0].args)
+        names = [d.get("name") for d in eqj.get("invariants_at_x") or []]
+        if len(names) != len(invs):
+            rep.fail("invariants_at_x does not name every argument of Phi")
+            return "not assignable (spec's Phi, malformed)"
+        # the spec's Phi, in the JSON's names for the invariants, with the invariants put in
+        phi = self.parse(eqj["Phi"], "equilibrium.Phi", dict(zip(names, invs)))
+        Vd = g.xreplace({apps[0]: phi})
+        if cs.kind == "pch":
+            Hd, coords = Vd, cs.coords
+        else:
+            Md, _ = self.md_matrix()
+            p = sp.Matrix(cs.p)
+            Hd, coords = (p.T * Md.inv() * p)[0, 0] / 2 + Vd, cs.coords
+        try:
+            pt = self.xstar_point()
+        except Fail as exc:
+            rep.note(f"the spec's Phi: not re-checked ({exc})")
+            return "not assignable (spec's Phi, skipped)"
+        with mpmath.workdps(CDPS):
+            gr = [sp.diff(Hd, c) for c in coords]
+            syms = sorted(free_syms(gr) | set(coords), key=str)
+            gv = NumFn(gr, syms)(pt)
+            if max(abs(v) for v in gv) > mpmath.mpf(10) ** -20:
+                rep.note("not assignable CONFIRMED: grad H_d(x*) != 0 with the spec's Phi")
+                return "not assignable: confirmed (spec's Phi, gradient)"
+            Hm = self.hessian_num(Hd, coords, pt)
+            ev = sorted(mpmath.eigsy((Hm + Hm.T) / 2, eigvals_only=True))
+        if ev[0] > mpmath.mpf(10) ** -20 * max(abs(v) for v in ev):
+            rep.fail(f"equilibrium.assignable is false, but the spec's Phi gives a positive "
+                     f"definite Hessian at x* (eigenvalues {[mpmath.nstr(v, 6) for v in ev]})")
+            return "not assignable: WRONG (spec's Phi works)"
+        rep.note(f"not assignable CONFIRMED: with the spec's Phi the Hessian of H_d at x* has "
+                 f"eigenvalues {[mpmath.nstr(v, 6) for v in ev]}")
+        return "not assignable: confirmed (spec's Phi)"
+
     # -- not assignable: confirm that no Phi can make x* a strict minimum
     def not_assignable(self, eqj):
         rep, cs = self.rep, self.cs
@@ -1323,6 +1365,8 @@ class ControllerCheck:
             return "not assignable (no data, skipped)"
         g = self.parse(text, what, {"Phi": self.phi})
         apps = self.phi_apps(g)
+        if eqj.get("Phi_source") == "spec":
+            return self.user_phi_fails(g, apps, eqj)
         if len(apps) > 1:
             rep.note(f"{what}: several Phi applications; claim not re-checked")
             return "not assignable (skipped)"
@@ -1493,7 +1537,11 @@ def check_result(path, result, rc, npoints, seed, verbose):
         rep.fail(f"tool error: {result.get('error')}")
         return rep, summary
     if rc is not None:
+        # 0 only when solved and, where the spec gives an equilibrium, assigned (SPEC.md).
         want = {"solved": 0, "partial": 1, "incompatible": 1, "unsolved": 1}.get(status)
+        eqj = result.get("equilibrium")
+        if want == 0 and isinstance(eqj, dict) and "x" in eqj and eqj.get("assignable") is not True:
+            want = 1
         if want is not None and rc != want:
             rep.fail(f"exit status {rc} but status {status} (want {want})")
     pdes = result.get("pdes") or []

@@ -10,10 +10,11 @@ add_executable(unit_tests
   integrals/test_multipliers.cpp integrals/test_time_functions.cpp
   integrals/test_darboux.cpp
   solution/test_solution.cpp
-  control/test_equilibrium.cpp
+  control/test_equilibrium.cpp control/test_definite.cpp
   emit/test_emit.cpp emit/test_code.cpp)
-target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/lib/control/src)  # control's internal headers
 target_compile_definitions(unit_tests PRIVATE IDAPBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(unit_tests PRIVATE idapbc::pipeline GTest::gtest_main idapbc_warnings)
+target_link_libraries(unit_tests PRIVATE idapbc::pipeline idapbc_cas_shared GTest::gtest_main idapbc_warnings)
 include(GoogleTest)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,10 @@
 // H_d and the feedback law (see control.hpp).
 #include "idapbc/control/control.hpp"
 
+#include "definite.hpp"
 #include "equilibrium.hpp"
+
+#include <fmt/format.h>
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/matching/matching.hpp"
@@ -157,6 +160,14 @@ Law mechanical_law(const model::Model& m, const Mechanics& k, const ex& V_d, con
   return c;
 }
 
+// M_d(q*) positive definite at the parameter values, proved (definite.hpp).
+bool kinetic_positive(const matrix& Md, const model::Model& m) {
+  std::vector<std::vector<ex>> a(Md.rows(), std::vector<ex>(Md.cols()));
+  for (unsigned i = 0; i < Md.rows(); ++i)
+    for (unsigned j = 0; j < Md.cols(); ++j) a[i][j] = Md(i, j).subs(m.equilibrium, GiNaC::subs_options::no_pattern);
+  return detail::positive_definite(a, m.parameter_values).verdict == detail::Definite::positive;
+}
+
 std::optional<Controller> build(const solution::Solution& sol, const Deadline& deadline) {
   const model::Model& m = sol.pfaffian.matching.model;
   const bool mech = m.spec.kind == spec::Kind::mechanical;
@@ -177,6 +188,12 @@ std::optional<Controller> build(const solution::Solution& sol, const Deadline& d
                           m.equilibrium, m.parameter_values};
   c.equilibrium = detail::choose_phi(shaping, m.spec, deadline);
   Equilibrium& eq = c.equilibrium;
+  // Mechanical: the Hessian of H_d in p at (q*, 0) is M_d(q*)^-1, which no Phi shapes.
+  if (mech && eq.given && !kinetic_positive(k->Md, m)) {
+    eq.assignable = false;
+    eq.reason = "M_d(q*) is not positive definite: the kinetic energy p' M_d^-1 p / 2 has no minimum "
+                "at p = 0, and no Phi can change that";
+  }
   // The whole H_d, in (x) or (q, p), at x* (and p = 0).
   eq.coordinates = m.coordinates;
   eq.point = m.equilibrium;
@@ -188,11 +205,19 @@ std::optional<Controller> build(const solution::Solution& sol, const Deadline& d
   if (!eq.assignable) return c;
   Law chosen = law(detail::phi_of_x(eq, shaping.invariants));
   detail::check_minimum(eq, chosen.H_d, eq.coordinates, eq.point, m.parameter_values, deadline);
-  if (eq.assignable && chosen.closed_loop_verified) c.chosen = std::move(chosen);
-  else if (eq.assignable) {
+  if (eq.assignable && !chosen.closed_loop_verified) {
     eq.assignable = false;
     eq.reason = "the closed loop with the chosen Phi did not verify";
   }
+  // The certificate: grad H_d(x*) = 0, the Hessian positive definite (proved), the closed loop
+  // matched. Only then is there a law to emit.
+  if (eq.assignable) c.chosen = std::move(chosen);
+  if (eq.assignable && eq.ill_conditioned)
+    c.warnings.push_back({"ill_conditioned", m.spec.equilibrium_where,
+                          fmt::format("x* is a strict minimum of H_d, but an ill-conditioned one: the "
+                                      "smallest/largest Hessian eigenvalue is {:.3g} (below {:g}); the "
+                                      "closed loop converges slowly along some direction",
+                                      eq.eigenvalues.front() / eq.eigenvalues.back(), kIllConditioned)});
   return c;
 }
 
@@ -206,9 +231,16 @@ std::optional<Controller> build_controller(const solution::Solution& s, const De
     throw;
   } catch (const Timeout&) {
     Controller c;
+    c.timed_out = true;
     c.reason = "time limit reached while building the controller";
     return c;
-  } catch (const std::exception& e) {
+  } catch (const InternalError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // the computer algebra gave up (and pole errors)
+    Controller c;
+    c.reason = std::string("the controller could not be built: ") + e.what();
+    return c;
+  } catch (const std::logic_error& e) {
     Controller c;
     c.reason = std::string("the controller could not be built: ") + e.what();
     return c;

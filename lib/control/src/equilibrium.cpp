@@ -1,6 +1,8 @@
 // Equilibrium assignment: Phi such that x* is a strict minimum of H_d.
 #include "equilibrium.hpp"
 
+#include "definite.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -40,6 +42,14 @@ ex at_for_numbers(const ex& e, const GiNaC::exmap& point) {
   } catch (const GiNaC::pole_error&) {
     return at(e, point);
   }
+}
+
+// e (a constant once the parameters have their values) is zero to 30 digits, evaluated in 50.
+bool zero_at_values(const ex& e, const GiNaC::exmap& values) {
+  Precision digits(50);
+  ex v = e.subs(values, GiNaC::subs_options::no_pattern).evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(v)) return false;
+  return GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) < GiNaC::numeric(1, 10).power(30);
 }
 
 GiNaC::exmap merged(const GiNaC::exmap& a, const GiNaC::exmap& b) {
@@ -120,6 +130,25 @@ std::string names_of(const std::vector<GiNaC::symbol>& xi) {
   return s.empty() ? "constants" : s;
 }
 
+// The names of Phi's arguments: xi1, xi2, ... unless one of them is a name of the spec's
+// (a parameter called xi1), then xi_1, xi_2, ... (and so on): never the same name as a spec
+// symbol. Made by (a copy of) the spec's table; parse_phi declares them in the user's Phi.
+std::vector<GiNaC::symbol> xi_symbols(std::size_t k, const spec::Spec& spec) {
+  auto taken = [&](const std::string& prefix) {
+    for (std::size_t i = 1; i <= k; ++i) {
+      const std::string name = prefix + std::to_string(i);
+      if (spec.symbols.find(name) || expr::is_builtin(name)) return true;
+    }
+    return false;
+  };
+  std::string prefix = "xi";
+  while (taken(prefix)) prefix += "_";
+  expr::SymbolTable table = spec.symbols;
+  std::vector<GiNaC::symbol> xi;
+  for (std::size_t i = 1; i <= k; ++i) xi.push_back(table.internal_symbol(prefix + std::to_string(i)));
+  return xi;
+}
+
 // The user's Phi, parsed with xi1..xik declared. Throws UserError.
 ex parse_phi(const spec::Text& text, const spec::Spec& spec, std::vector<GiNaC::symbol>& xi) {
   expr::SymbolTable table = spec.symbols;
@@ -151,7 +180,7 @@ GiNaC::ex phi_of_x(const Equilibrium& e, const std::vector<GiNaC::ex>& invariant
 Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline& deadline) {
   Equilibrium eq;
   const std::size_t n = s.coordinates.size(), k = s.invariants.size();
-  for (std::size_t i = 0; i < k; ++i) eq.xi.push_back(GiNaC::symbol(fmt::format("xi{}", i + 1)));
+  eq.xi = xi_symbols(k, spec);
   if (spec.Phi) {
     eq.Phi = parse_phi(*spec.Phi, spec, eq.xi);  // xi now the table's symbols
     eq.user_Phi = true;
@@ -178,8 +207,9 @@ Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline&
   }
   std::vector<GiNaC::symbol> a(k);
   GiNaC::lst eqs, unknowns;
+  expr::SymbolTable scratch = spec.symbols;  // the unknown gradient of Phi at xi*
   for (std::size_t j = 0; j < k; ++j) {
-    a[j] = GiNaC::symbol(fmt::format("a{}", j + 1));
+    a[j] = scratch.internal_symbol(fmt::format("a{}", j + 1));
     unknowns.append(a[j]);
   }
   for (std::size_t l = 0; l < k; ++l) {
@@ -263,20 +293,30 @@ Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline&
         singular ? "is singular (eigenvalue 0)" : fmt::format("has the negative eigenvalue {:.6g}", low));
     return eq;
   }
-  // kappa = 1, 10, 100, ...: the first that makes B + kappa Jx'Jx positive definite.
-  for (int e = 0; e <= 12; ++e) {
-    double kappa = std::pow(10.0, e);
+  // kappa = 10^e, |e| <= 12, chosen by the conditioning of B + kappa Jx'Jx (the ratio of its
+  // smallest to its largest eigenvalue): of the powers of ten that come within a factor 2 of
+  // the best ratio, the one nearest 1 (the smaller on a tie). The invariants' gradients at x*
+  // set the scale: a fixed kappa = 1, 10, ... gave nearly singular minima when they are small
+  // (1e-4) and needlessly stiff ones when they are large.
+  std::vector<std::pair<int, double>> ratios;  // e, ratio (positive definite ones only)
+  double best_ratio = 0;
+  for (int e = -12; e <= 12; ++e) {
+    const double kappa = std::pow(10.0, e);
     Dense C = *B;
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < n; ++j)
         for (std::size_t l = 0; l < k; ++l) C[i][j] += kappa * (*J)[l][i] * (*J)[l][j];
-    if (positive(model::eigenvalues(C), scale)) {
-      eq.kappa = GiNaC::pow(10, e);
-      break;
-    }
+    const auto eig = model::eigenvalues(C);
+    if (!positive(eig, scale_of(C))) continue;
+    ratios.push_back({e, eig.front() / eig.back()});
+    best_ratio = std::max(best_ratio, ratios.back().second);
   }
+  std::optional<int> chosen;
+  for (const auto& [e, ratio] : ratios)
+    if (ratio >= best_ratio / 2 && (!chosen || std::abs(e) < std::abs(*chosen))) chosen = e;
+  if (chosen) eq.kappa = GiNaC::pow(10, *chosen);
   if (!eq.kappa) {
-    eq.reason = "no gain kappa <= 1e12 makes the Hessian of H_d at x* positive definite";
+    eq.reason = "no gain 1e-12 <= kappa <= 1e12 makes the Hessian of H_d at x* positive definite";
     return eq;
   }
   ex phi = 0;
@@ -301,8 +341,7 @@ void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC
       if (ev == "numeric" && e.grad_verified_by == "symbolic") e.grad_verified_by = "numeric";
       continue;
     }
-    auto v = expr::evaluate(g, parameters);
-    if (v && std::abs(*v) <= 1e-9) {
+    if (zero_at_values(g, parameters)) {
       e.grad_verified_by = "numeric at the parameter values";
       continue;
     }
@@ -315,20 +354,27 @@ void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC
       deadline.check();
       h = at_for_numbers(h, point);
     }
-  auto B = numeric(H, parameters);
-  if (B) {
-    e.eigenvalues = model::eigenvalues(*B);
-    e.hessian_positive = positive(e.eigenvalues, scale_of(*B));
-  }
+  // The verdict is the exact (or margin-checked) one; the eigenvalues are for people.
+  const Definiteness d = positive_definite(H, parameters);
+  e.hessian_positive = d.verdict == Definite::positive;
+  e.hessian_exact = d.exact;
+  if (auto B = numeric(H, parameters)) e.eigenvalues = model::eigenvalues(*B);
+  if (*e.hessian_positive && !e.eigenvalues.empty() && e.eigenvalues.back() > 0)
+    e.ill_conditioned = e.eigenvalues.front() / e.eigenvalues.back() < kIllConditioned;
+  e.assignable = e.assignable && zero && *e.hessian_positive;
   if (!zero) {
-    e.assignable = false;
     if (e.reason.empty()) e.reason = "grad H_d(x*) is not zero with this Phi";
-  } else if (!e.hessian_positive) {
-    e.assignable = false;
-    if (e.reason.empty())
-      e.reason = B ? fmt::format("the Hessian of H_d at x* is not positive definite (eigenvalue {:.6g})",
-                                 e.eigenvalues.front())
-                   : "the Hessian at x* has no numeric value (give every parameter a value)";
+  } else if (!*e.hessian_positive && e.reason.empty()) {
+    if (e.eigenvalues.empty())
+      e.reason = "the Hessian at x* has no numeric value (give every parameter a value)";
+    else if (d.verdict == Definite::not_positive)
+      e.reason = fmt::format("the Hessian of H_d at x* is not positive definite (eigenvalue {:.6g})",
+                             e.eigenvalues.front());
+    else
+      e.reason = fmt::format(
+          "the Hessian of H_d at x* is singular up to rounding (smallest eigenvalue {:.6g}): "
+          "x* is not proved a strict minimum",
+          e.eigenvalues.front());
   }
 }
 

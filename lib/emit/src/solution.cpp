@@ -56,6 +56,10 @@ nlohmann::json equilibrium_json(const control::Equilibrium& e) {
     for (const auto& a : e.a) j["a"].push_back(to_string(a));
   }
   if (e.kappa) j["kappa"] = to_string(*e.kappa);
+  if (e.hessian_positive && *e.hessian_positive) {
+    j["hessian_proof"] = e.hessian_exact ? "exact" : "60 digits";
+    j["ill_conditioned"] = e.ill_conditioned;
+  }
   j["grad_zero"] = e.grad_zero ? nlohmann::json(*e.grad_zero) : nlohmann::json(nullptr);
   if (e.grad_zero && *e.grad_zero) j["grad_zero_verified_by"] = e.grad_verified_by;
   j["hessian_positive"] = e.hessian_positive ? nlohmann::json(*e.hessian_positive) : nlohmann::json(nullptr);
@@ -71,7 +75,19 @@ nlohmann::json equilibrium_json(const control::Equilibrium& e) {
 
 }  // namespace
 
-nlohmann::json solution_json(const solution::Solution& sol, const std::optional<control::Controller>& c) {
+std::string stage_name(Stage stage) {
+  switch (stage) {
+    case Stage::kinetic: return "kinetic-energy matching";
+    case Stage::solve: return "solution";
+    case Stage::controller: return "controller";
+    case Stage::simulate: return "simulation";
+    case Stage::none: break;
+  }
+  return "none";
+}
+
+nlohmann::json solution_json(const solution::Solution& sol, const std::optional<control::Controller>& c,
+                             Stage limit) {
   nlohmann::json j = pdes_json(sol.pfaffian);
   // The Pfaffian combinations with their curl test values.
   for (std::size_t i = 0; i < sol.pfaffian.systems.size(); ++i) {
@@ -89,6 +105,7 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     }
   }
   j["status"] = sol.status();
+  if (limit != Stage::none) j["time_limit_reached"] = stage_name(limit);
   j["solutions"] = nlohmann::json::array();
   for (const auto& s : sol.solutions) {
     nlohmann::json e;
@@ -166,10 +183,11 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     j["equilibrium"] = equilibrium_json(c->equilibrium);
   }
   const auto& ex = model.spec.expect;
-  if (ex.status || ex.invariants) {
+  if (ex.status || ex.invariants || ex.assignable) {
     nlohmann::json e = nlohmann::json::object();
     if (ex.status) e["status"] = *ex.status;
     if (ex.invariants) e["invariants"] = *ex.invariants;
+    if (ex.assignable) e["assignable"] = *ex.assignable;
     j["expect"] = e;
   }
   j["timing_ms"] = sol.milliseconds;
@@ -212,7 +230,8 @@ std::string simulation_text(const simulate::Simulation& s) {
   return os.str();
 }
 
-std::string solution_text(const solution::Solution& sol, const std::optional<control::Controller>& c) {
+std::string solution_text(const solution::Solution& sol, const std::optional<control::Controller>& c,
+                          Stage limit) {
   std::ostringstream os;
   os << pdes_text(sol.pfaffian);
   for (const auto& s : sol.solutions) {
@@ -242,7 +261,10 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
   if (c && !c->general.u.empty()) {
     const auto& e = c->equilibrium;
     const control::Law& law = c->law();
-    if (c->chosen && e.Phi) os << "Phi = " << to_string(*e.Phi) << (e.user_Phi ? "    [from the spec]\n" : "    [chosen]\n");
+    if (c->chosen && e.Phi)
+      os << "Phi = " << to_string(*e.Phi)
+         << (e.user_Phi ? "    [from the spec]\n"
+                        : "    [chosen: kappa = " + to_string(*e.kappa) + ", a power of ten by the conditioning of the Hessian]\n");
     os << "H_d = " << to_string(law.H_d) << "\n";
     for (std::size_t i = 0; i < law.u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(law.u[i]) << "\n";
     os << "closed loop = target: " << (law.closed_loop_verified ? "yes (" + law.verified_by + ")" : "no") << "\n";
@@ -253,9 +275,14 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
     if (!e.eigenvalues.empty()) {
       os << "  Hessian eigenvalues at x*:";
       for (double v : e.eigenvalues) os << fmt::format(" {:.6g}", v);
-      os << (e.hessian_positive && *e.hessian_positive ? "  (positive definite)\n" : "\n");
+      if (e.hessian_positive && *e.hessian_positive)
+        os << "  (positive definite: proved " << (e.hessian_exact ? "exactly" : "to 60 digits")
+           << (e.ill_conditioned ? "; ill conditioned" : "") << ")";
+      os << "\n";
     }
   }
+  if (limit != Stage::none)
+    os << "time limit reached in the " << stage_name(limit) << " stage; what was found before it is shown\n";
   os << fmt::format("time: {:.1f} ms\n", sol.milliseconds);
   return os.str();
 }

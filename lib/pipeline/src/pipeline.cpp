@@ -15,14 +15,43 @@ pfaffian::Pfaffian run_pdes(const spec::SourceText& source) {
   return pfaffian::derive_pfaffian(pdes);
 }
 
-Solved run_solve(const spec::SourceText& source, const Deadline& deadline, bool controller) {
+namespace {
+
+// Which stage reached the time limit: the kinetic-energy matching (mechanical specs with
+// M_d unknown), the PDE solution, or the controller.
+Stage limit_of(const solution::Solution& s, const std::optional<control::Controller>& c) {
+  if (s.timed_out()) {
+    return s.kinetic && s.kinetic->timed_out ? Stage::kinetic : Stage::solve;
+  }
+  return c && c->timed_out ? Stage::controller : Stage::none;
+}
+
+Solved finished(solution::Solution s, std::optional<control::Controller> c) {
+  Stage limit = limit_of(s, c);
+  return {std::move(s), std::move(c), limit};
+}
+
+}  // namespace
+
+bool Solved::complete(bool controller_stage) const {
+  if (limit != Stage::none || solution.status() != "solved") return false;
+  if (!controller_stage || solution.pfaffian.matching.model.equilibrium.empty()) return true;
+  return controller && controller->chosen.has_value();
+}
+
+Solved run_solve(const spec::SourceText& source, const Deadline& deadline, bool controller, Stage expire_at) {
+  auto deadline_of = [&](std::initializer_list<Stage> stages) {
+    for (Stage st : stages)
+      if (st == expire_at) return Deadline::passed();
+    return deadline;
+  };
   // 1-4. as above.
   pfaffian::Pfaffian p = run_pdes(source);
   // 5. First integrals, particular solution, verification by substitution.
-  solution::Solution s = solution::solve(p, deadline);
+  solution::Solution s = solution::solve(p, deadline_of({Stage::kinetic, Stage::solve}));
   // 6. H_d and the feedback law with Phi symbolic; the closed loop checked.
-  if (!controller) return {std::move(s), std::nullopt};
-  auto c = control::build_controller(s, deadline);
+  if (!controller) return finished(std::move(s), std::nullopt);
+  auto c = control::build_controller(s, deadline_of({Stage::controller}));
   // 7. A family of M_d (one free constant): when x* cannot be made a strict minimum with the
   //    first admissible constant, the next ones are tried; the first that works is kept.
   auto unassigned = [](const solution::Solution& s, const std::optional<control::Controller>& c) {
@@ -32,10 +61,10 @@ Solved run_solve(const spec::SourceText& source, const Deadline& deadline, bool 
     solution::Solution next = solution::solve(p, deadline, {skip});
     if (!next.kinetic || !next.kinetic->solution) break;
     auto cn = control::build_controller(next, deadline);
-    if (cn && cn->chosen) return {std::move(next), std::move(cn)};
+    if (cn && cn->chosen) return finished(std::move(next), std::move(cn));
     if (!next.kinetic->more_choices) break;
   }
-  return {std::move(s), std::move(c)};
+  return finished(std::move(s), std::move(c));
 }
 
 }  // namespace idapbc::pipeline

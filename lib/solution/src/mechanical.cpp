@@ -252,6 +252,13 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
       std::vector<pfaffian::System> none;
       Solved ks = solve_one(ptrs, deadline, none, out.pfaffian.matching.model.parameter_values);
       kin.pde = ks;
+      if (ks.timed_out) {  // the limit in this stage: the conditions and what was found are kept
+        kin.status = "unsolved";
+        kin.reason = "time limit reached";
+        kin.timed_out = true;
+        out.kinetic = kin;
+        throw Timeout();
+      }
       // An invariant linear in u gives u = (C - B)/A.
       std::optional<std::pair<ex, ex>> family;
       for (const auto& inv : ks.invariants) {
@@ -272,9 +279,9 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
         kin.status = "unsolved";
         kin.reason = "no first integral of the kinetic-energy PDE is linear in " + fname;
       } else {
-        symbol C("C");
+        const symbol C = out.pfaffian.matching.model.spec.symbols.internal_symbol("C");  // C_1 if C is taken
         ex fam = GiNaC::normal((C - family->second) / family->first);
-        kin.family = fname + " = " + expr::print(fam) + " (C constant)";
+        kin.family = fname + " = " + expr::print(fam) + " (" + C.get_name() + " constant)";
         for (int cv : {0, 1, -1, 2, -2, 10, -10}) {
           ex uc = GiNaC::normal(fam.subs(C == cv));
           if (uc.is_zero()) continue;

@@ -601,6 +601,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
 }
 
 bool Solution::timed_out() const {
+  if (kinetic && kinetic->timed_out) return true;
   for (const auto& s : solutions)
     if (s.timed_out) return true;
   return false;
@@ -631,6 +632,14 @@ Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const Solv
     try {
       solve_mechanical(out, deadline, options.skip_constants);
     } catch (const Timeout&) {
+      // out.kinetic is set once the kinetic-energy stage has ended; before that, the limit
+      // was reached in it.
+      if (!out.kinetic) {
+        out.kinetic = Kinetic{};
+        out.kinetic->status = "unsolved";
+        out.kinetic->reason = "time limit reached";
+        out.kinetic->timed_out = true;
+      }
       out.solutions.clear();
       Solved s;
       s.status = "unsolved";

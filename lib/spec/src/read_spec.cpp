@@ -63,7 +63,7 @@ const Keys kPdeKeys = {"variables", "unknown", "equations"};
 const Keys kEquationKeys = {"coefficients", "rhs"};
 const Keys kDesignKeys = {"J_d", "R_d", "M_d", "Md_Minv", "equilibrium", "Phi", "Kv"};
 const Keys kAssumeKeys = {"positive", "nonzero"};
-const Keys kExpectKeys = {"status", "invariants"};
+const Keys kExpectKeys = {"status", "invariants", "assignable"};
 
 std::string type_name(const YAML::Node& n) {
   switch (n.Type()) {
@@ -593,6 +593,13 @@ class Reader {
     for (auto& x : entries(e.value, e.path, "expect", &kExpectKeys)) {
       if (x.key == "status") {
         spec_.expect.status = scalar(x.value, x.path, "status");
+      } else if (x.key == "assignable") {
+        try {
+          spec_.expect.assignable = x.value.as<bool>();
+        } catch (const YAML::Exception&) {
+          throw errors::wrong_type(loc(x.value, x.path), "assignable", "true or false",
+                                   x.value.IsScalar() ? "'" + x.value.Scalar() + "'" : type_name(x.value));
+        }
       } else {
         try {
           spec_.expect.invariants = x.value.as<int>();

@@ -77,6 +77,54 @@ TEST(Equilibrium, UsesTheSpecsPhiAndChecksIt) {
   EXPECT_TRUE(bad.equilibrium.grad_zero && !*bad.equilibrium.grad_zero);
 }
 
+// Issue 12: a user's Phi that makes x* a saddle of H_d is no certificate (it was reported
+// assigned, with hessian_positive false), and no law is offered for it.
+TEST(Equilibrium, SaddleMakingPhiIsNotAssigned) {
+  auto c = controller(spec("x1^2/2 + x2^2/2", "{x1: 0, x2: 0}", "-xi1^2"));
+  EXPECT_FALSE(c.equilibrium.assignable);
+  EXPECT_FALSE(c.chosen.has_value());
+  ASSERT_TRUE(c.equilibrium.hessian_positive.has_value());
+  EXPECT_FALSE(*c.equilibrium.hessian_positive);
+  EXPECT_NE(c.equilibrium.reason.find("not positive definite"), std::string::npos) << c.equilibrium.reason;
+}
+
+// A Phi that leaves the Hessian singular (a flat direction) is not a strict minimum either.
+TEST(Equilibrium, SingularHessianIsNotAssigned) {
+  auto c = controller(spec("x1^2/2 + x2^2/2", "{x1: 0, x2: 0}", "-xi1^2/2"));
+  EXPECT_FALSE(c.equilibrium.assignable);
+  EXPECT_FALSE(c.chosen.has_value());
+}
+
+// kappa by the conditioning of the Hessian: where E already has a minimum along the
+// invariant, kappa = 1 (nearest 1 among the near-best); an inertia wheel with a nearly
+// singular M_d (issue 12) is assigned, proved exactly, and reported ill conditioned (its
+// M_d^-1 has an eigenvalue of 1.3e4 that no Phi shapes).
+TEST(Equilibrium, KappaByConditioning) {
+  auto c = controller(spec("x1^2/2 + x2^2/2", "{x1: 1, x2: 0}"));
+  ASSERT_TRUE(c.equilibrium.kappa.has_value());
+  EXPECT_EQUIV(*c.equilibrium.kappa, GiNaC::ex(1));
+  auto r = pipeline::run_solve(spec::read_source(IDAPBC_SOURCE_DIR "/tests/golden/trust/iwp_nearly_singular_md.yaml"),
+                               Deadline(30));
+  ASSERT_TRUE(r.controller.has_value());
+  const auto& e = r.controller->equilibrium;
+  ASSERT_TRUE(e.assignable) << e.reason;
+  EXPECT_TRUE(e.hessian_exact);
+  EXPECT_TRUE(e.ill_conditioned);
+  ASSERT_EQ(r.controller->warnings.size(), 1u);
+  EXPECT_EQ(r.controller->warnings[0].id, "ill_conditioned");
+}
+
+// A parameter called xi1 keeps its name; Phi's arguments are renamed instead.
+TEST(Equilibrium, InvariantNamesNeverCollideWithTheSpecs) {
+  std::string yaml = "name: t\nparameters: {xi1: 2}\nstates: [x1, x2]\nH: \"xi1*x1^2/2 + x2^2/2\"\n"
+                     "J: [[0, 1], [-1, 0]]\ng: [[0], [1]]\ndesign:\n  R_d: [[0, 0], [0, 1]]\n"
+                     "  equilibrium: {x1: 1, x2: 0}\n";
+  auto c = controller(yaml);
+  ASSERT_EQ(c.equilibrium.xi.size(), 1u);
+  EXPECT_EQ(c.equilibrium.xi[0].get_name(), "xi_1");
+  EXPECT_TRUE(c.equilibrium.assignable) << c.equilibrium.reason;
+}
+
 TEST(Equilibrium, PhiOfAStateIsABadSpec) {
   std::string msg = test::error_of([] {
     pipeline::run_solve({"t.yaml", spec("x1^2/2 + x2^2/2", "{x1: 1, x2: 0}", "xi1 + x2")}, Deadline(30));

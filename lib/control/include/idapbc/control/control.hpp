@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "idapbc/core/error.hpp"
 #include "idapbc/solution/solution.hpp"
 
 namespace idapbc::control {
@@ -49,17 +50,25 @@ struct Equilibrium {
   std::optional<GiNaC::ex> kappa;     // quadratic gain (automatic choice)
   std::optional<bool> grad_zero;      // grad H_d(x*) = 0, symbolically
   std::string grad_verified_by;
-  std::optional<bool> hessian_positive;  // at the parameter values
-  std::vector<double> eigenvalues;    // of the Hessian of H_d at x*, ascending
+  std::optional<bool> hessian_positive;  // proved at the parameter values (definite.hpp)
+  bool hessian_exact = false;         // proved in rational arithmetic (else 60 digits, margin)
+  std::vector<double> eigenvalues;    // of the Hessian of H_d at x*, ascending (for people)
+  bool ill_conditioned = false;       // smallest/largest eigenvalue below kIllConditioned
   std::vector<std::vector<double>> restricted_hessian;  // on the kernel of d xi(x*)
   std::vector<double> restricted_eigenvalues;
 };
 
+// A minimum whose smallest/largest Hessian eigenvalue is below this is reported as ill
+// conditioned (a warning): the closed loop converges, but slowly along some direction.
+inline constexpr double kIllConditioned = 1e-6;
+
 struct Controller {
   Law general;                        // Phi symbolic
-  std::optional<Law> chosen;          // with the chosen Phi (when assignable)
+  std::optional<Law> chosen;          // with the chosen Phi (only when assignable: a certificate)
   Equilibrium equilibrium;
   std::string reason;                 // when something could not be built
+  bool timed_out = false;             // the time limit was reached in this stage
+  std::vector<Warning> warnings;      // e.g. an ill-conditioned minimum
   // The law to report: the chosen one if any, else the general one.
   const Law& law() const { return chosen ? *chosen : general; }
 };

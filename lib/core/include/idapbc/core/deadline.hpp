@@ -22,6 +22,12 @@ class Deadline {
   explicit Deadline(double seconds)
       : end_(seconds <= 0 ? clock::time_point::max()
                           : clock::now() + std::chrono::microseconds(static_cast<long long>(seconds * 1e6))) {}
+  // A deadline that has already passed (tests: a stage that meets its limit at once).
+  static Deadline passed() {
+    Deadline d;
+    d.end_ = clock::time_point::min();
+    return d;
+  }
   bool expired() const { return clock::now() >= end_; }
   void check() const {
     if (expired()) throw Timeout();

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "idapbc/core/status.hpp"
 #include "idapbc/pfaffian/pfaffian.hpp"
 #include "idapbc/control/control.hpp"
 #include "idapbc/simulate/simulate.hpp"
@@ -29,14 +30,19 @@ std::string pdes_text(const pfaffian::Pfaffian& p);
 std::string pdes_latex(const pfaffian::Pfaffian& p, bool standalone);
 
 // The solve stage (SPEC.md: solutions, status, obstruction, timing_ms).
+// `limit`: the stage that reached the time limit (time_limit_reached), if any.
 nlohmann::json solution_json(const solution::Solution& s,
-                             const std::optional<control::Controller>& c = std::nullopt);
+                             const std::optional<control::Controller>& c = std::nullopt,
+                             Stage limit = Stage::none);
 
 // The simulation's summary (SPEC.md: simulation), and as text.
 nlohmann::json simulation_json(const simulate::Simulation& s);
 std::string simulation_text(const simulate::Simulation& s);
 std::string solution_text(const solution::Solution& s,
-                          const std::optional<control::Controller>& c = std::nullopt);
+                          const std::optional<control::Controller>& c = std::nullopt,
+                          Stage limit = Stage::none);
+// "the kinetic-energy matching", "the solution", ... for messages.
+std::string stage_name(Stage stage);
 // Invariants, particular and general solution; with a controller also Phi,
 // H_d and u (the chosen law, else the general one with Phi free).
 std::string solution_latex(const solution::Solution& s, bool standalone,

@@ -58,6 +58,7 @@ struct Kinetic {
   std::string status;                 // solved, incompatible, unsolved
   std::string reason;
   std::optional<GiNaC::ex> H_d;       // p' M_d^-1 p / 2 + V_d (with Phi)
+  bool timed_out = false;             // the time limit was reached in this stage
 };
 
 struct Solution {

@@ -69,6 +69,7 @@ struct Text {
 struct Expect {
   std::optional<std::string> status;
   std::optional<int> invariants;
+  std::optional<bool> assignable;  // equilibrium.assignable (the controller's certificate)
 };
 
 struct Spec {
