@@ -1811,6 +1811,26 @@ def controller_cases():
     cases.append(("controller: restricted_eigenvalues of the wrong sign", SELF_PCH_SADDLE_SPEC,
                   d, False))
 
+    # The spec's own Phi: a saddle-making one is rightly refused; refusing a good one is not.
+    def user_phi(phi):
+        spec = SELF_PCH_SPEC.replace("  equilibrium: {x1: c, x2: 0}\n",
+                                     f"  equilibrium: {{x1: c, x2: 0}}\n  Phi: \"{phi}\"\n")
+        d = copy.deepcopy(SELF_PCH_GOOD)
+        del d["H_d"]
+        d["controller"] = {"closed_loop_verified": True, "Phi": "free: any smooth function",
+                           "H_d_general": "x1^2/2 + x2^2/2 + Phi(x1)"}
+        d["equilibrium"] = {"assignable": False, "x": {"x1": "c", "x2": "0"}, "Phi": phi,
+                            "Phi_source": "spec",
+                            "invariants_at_x": [{"name": "xi1", "value": "c"}],
+                            "reason": "the Hessian of H_d at x* is not positive definite"}
+        return spec, d
+    spec, d = user_phi("-c*xi1 - (xi1 - c)^2")
+    cases.append(("controller: correct 'not assignable' (the spec's Phi makes a saddle)", spec,
+                  d, True))
+    spec, d = user_phi("-c*xi1 + (xi1 - c)^2/2")
+    cases.append(("controller: 'not assignable' claimed for a spec's Phi that assigns x*", spec,
+                  d, False))
+
     cases.append(("controller: correct mechanical controller (K_v = 2)", SELF_MECH_SPEC,
                   copy.deepcopy(SELF_MECH_GOOD), True))
 
