@@ -1,5 +1,6 @@
 // Simplification, zero tests and row cleaning (see algebra.hpp).
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/builtins.hpp"
 
 #include "idapbc/expr/print.hpp"
 
@@ -16,13 +17,8 @@ namespace idapbc::expr {
 namespace {
 
 bool is_builtin_function(const GiNaC::ex& e) {
-  static constexpr std::array<std::string_view, 12> names = {
-      "sin", "cos", "tan", "exp", "log", "asin", "acos", "atan", "sinh", "cosh", "tanh", "abs"};
   if (GiNaC::is_a<GiNaC::fderivative>(e)) return false;
-  const std::string n = GiNaC::ex_to<GiNaC::function>(e).get_name();
-  for (auto b : names)
-    if (n == b) return true;
-  return false;
+  return expr::is_builtin_function(GiNaC::ex_to<GiNaC::function>(e).get_name());
 }
 
 void collect(const GiNaC::ex& e, GiNaC::exset& symbols, GiNaC::exset& calls) {

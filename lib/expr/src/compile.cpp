@@ -1,5 +1,6 @@
 // The stack machine of compile.hpp.
 #include "idapbc/expr/compile.hpp"
+#include "idapbc/expr/builtins.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -73,10 +74,9 @@ void Compiled::emit(const GiNaC::ex& e, const GiNaC::exmap& slots, int& depth, i
       reduce(Op::pow, 2);
     }
   } else if (GiNaC::is_a<GiNaC::function>(e) && e.nops() == 1) {
-    static const std::map<std::string, Op> ops = {
-        {"sin", Op::sin},   {"cos", Op::cos},   {"tan", Op::tan},   {"exp", Op::exp},
-        {"log", Op::log},   {"asin", Op::asin}, {"acos", Op::acos}, {"atan", Op::atan},
-        {"sinh", Op::sinh}, {"cosh", Op::cosh}, {"tanh", Op::tanh}, {"abs", Op::abs}};
+#define IDAPBC_BUILTIN_OP(n) {#n, Op::n},
+    static const std::map<std::string, Op> ops = {IDAPBC_BUILTIN_FUNCTIONS(IDAPBC_BUILTIN_OP)};
+#undef IDAPBC_BUILTIN_OP
     auto it = ops.find(GiNaC::ex_to<GiNaC::function>(e).get_name());
     if (it == ops.end())
       throw std::invalid_argument("cannot evaluate the function '" + GiNaC::ex_to<GiNaC::function>(e).get_name() + "'");

@@ -6,6 +6,7 @@
 //           power   := primary ('^' unary)?          (right associative)
 //           primary := number | name | name '(' sum (',' sum)* ')' | '(' sum ')'
 #include "idapbc/expr/parse.hpp"
+#include "idapbc/expr/builtins.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -30,25 +31,15 @@ struct Token {
 
 using Builtin = GiNaC::ex (*)(const GiNaC::ex&);
 
-GiNaC::ex b_sin(const GiNaC::ex& x) { return GiNaC::sin(x); }
-GiNaC::ex b_cos(const GiNaC::ex& x) { return GiNaC::cos(x); }
-GiNaC::ex b_tan(const GiNaC::ex& x) { return GiNaC::tan(x); }
-GiNaC::ex b_exp(const GiNaC::ex& x) { return GiNaC::exp(x); }
-GiNaC::ex b_log(const GiNaC::ex& x) { return GiNaC::log(x); }
-GiNaC::ex b_sqrt(const GiNaC::ex& x) { return GiNaC::sqrt(x); }
-GiNaC::ex b_asin(const GiNaC::ex& x) { return GiNaC::asin(x); }
-GiNaC::ex b_acos(const GiNaC::ex& x) { return GiNaC::acos(x); }
-GiNaC::ex b_atan(const GiNaC::ex& x) { return GiNaC::atan(x); }
-GiNaC::ex b_sinh(const GiNaC::ex& x) { return GiNaC::sinh(x); }
-GiNaC::ex b_cosh(const GiNaC::ex& x) { return GiNaC::cosh(x); }
-GiNaC::ex b_tanh(const GiNaC::ex& x) { return GiNaC::tanh(x); }
-GiNaC::ex b_abs(const GiNaC::ex& x) { return GiNaC::abs(x); }
+#define IDAPBC_BUILTIN_WRAPPER(n) \
+  GiNaC::ex b_##n(const GiNaC::ex& x) { return GiNaC::n(x); }
+IDAPBC_BUILTIN_FUNCTIONS(IDAPBC_BUILTIN_WRAPPER)
+#undef IDAPBC_BUILTIN_WRAPPER
 
 Builtin find_builtin(const std::string& n) {
-  static const std::pair<const char*, Builtin> table[] = {
-      {"sin", b_sin},   {"cos", b_cos},   {"tan", b_tan},   {"exp", b_exp},   {"log", b_log},
-      {"sqrt", b_sqrt}, {"asin", b_asin}, {"acos", b_acos}, {"atan", b_atan}, {"sinh", b_sinh},
-      {"cosh", b_cosh}, {"tanh", b_tanh}, {"abs", b_abs}};
+#define IDAPBC_BUILTIN_ENTRY(n) {#n, b_##n},
+  static const std::pair<const char*, Builtin> table[] = {IDAPBC_BUILTIN_FUNCTIONS(IDAPBC_BUILTIN_ENTRY)};
+#undef IDAPBC_BUILTIN_ENTRY
   for (const auto& [name, f] : table)
     if (n == name) return f;
   return nullptr;
@@ -394,8 +385,7 @@ class Parser {
   }
 
   std::vector<std::string> function_names() const {
-    std::vector<std::string> out = {"sin",  "cos",  "tan",  "exp",  "log",  "sqrt", "asin",
-                                    "acos", "atan", "sinh", "cosh", "tanh", "abs"};
+    std::vector<std::string> out(std::begin(kBuiltinFunctions), std::end(kBuiltinFunctions));
     for (const auto& [n, e] : table_.entries())
       if (e.kind == NameKind::function) out.push_back(n);
     return out;

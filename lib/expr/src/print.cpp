@@ -1,5 +1,6 @@
 // Canonical printing in input syntax and LaTeX (see print.hpp).
 #include "idapbc/expr/print.hpp"
+#include "idapbc/expr/builtins.hpp"
 
 #include <algorithm>
 #include <array>
@@ -80,11 +81,7 @@ std::string num_str(const GiNaC::numeric& n) {
   return os.str();
 }
 
-bool is_builtin(const std::string& n) {
-  static constexpr std::array<std::string_view, 12> names = {
-      "sin", "cos", "tan", "exp", "log", "asin", "acos", "atan", "sinh", "cosh", "tanh", "abs"};
-  return std::find(names.begin(), names.end(), n) != names.end();
-}
+bool is_builtin(const std::string& n) { return is_builtin_function(n); }
 
 std::string latex_function(const std::string& n) {
   if (n == "asin") return "\\arcsin";

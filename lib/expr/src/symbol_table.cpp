@@ -4,6 +4,7 @@
 // GiNaC's function registry is process-wide, so registrations are cached
 // per (name, arity) for the life of the process.
 #include "idapbc/expr/symbol_table.hpp"
+#include "idapbc/expr/builtins.hpp"
 
 #include <array>
 #include <cctype>
@@ -15,9 +16,7 @@
 namespace idapbc::expr {
 
 namespace {
-constexpr std::array<std::string_view, 14> kBuiltins = {"sin",  "cos",  "tan",  "exp", "log",
-                                                        "sqrt", "asin", "acos", "atan", "sinh",
-                                                        "cosh", "tanh", "abs",  "Pi"};
+constexpr std::string_view kConstants[] = {"Pi"};
 
 unsigned register_function(const std::string& name, unsigned arity) {
   static std::map<std::pair<std::string, unsigned>, unsigned> cache;
@@ -46,8 +45,9 @@ std::string describe(NameKind kind) {
 }
 
 bool is_builtin(const std::string& name) {
-  for (auto b : kBuiltins)
-    if (name == b) return true;
+  if (is_builtin_function(name)) return true;
+  for (auto c : kConstants)
+    if (name == c) return true;
   return false;
 }
 
@@ -111,7 +111,8 @@ std::vector<std::string> SymbolTable::names() const {
   std::vector<std::string> out;
   for (const auto& [n, e] : order_)
     if (e.kind != NameKind::internal) out.push_back(n);
-  for (auto b : kBuiltins) out.emplace_back(b);
+  for (auto b : kBuiltinFunctions) out.emplace_back(b);
+  for (auto c : kConstants) out.emplace_back(c);
   return out;
 }
 
