@@ -10,11 +10,17 @@ using GiNaC::ex;
 namespace {
 GiNaC::symbol x1("x1"), x2("x2"), x3("x3"), x4("x4"), a("a");
 const std::vector<GiNaC::symbol> xs{x1, x2, x3, x4};
-const std::vector<integrals::Operator> projective{
-    {{1, 1, 1, 1}}, {{x1 * x1, x2 * x2, x3 * x3, x4 * x4}}};
+// Built on first use, not during static initialization: with GiNaC and CLN linked statically,
+// CLN's rings are set up by its own objects, after this file's, and x1 * x1 at namespace
+// scope dereferences an empty cl_I_ring (the test binary crashed while listing its tests).
+const std::vector<integrals::Operator>& projective_fields() {
+  static const std::vector<integrals::Operator> fields{{{1, 1, 1, 1}}, {{x1 * x1, x2 * x2, x3 * x3, x4 * x4}}};
+  return fields;
+}
 }  // namespace
 
 TEST(Darboux, KeptFactorsAreDarbouxForEveryField) {
+  const auto& projective = projective_fields();
   const auto ds = integrals::darboux_polynomials(projective, xs, Deadline());
   ASSERT_GE(ds.size(), 6u);  // the six differences x_i - x_j
   for (const auto& d : ds)
@@ -23,6 +29,7 @@ TEST(Darboux, KeptFactorsAreDarbouxForEveryField) {
 }
 
 TEST(Darboux, CrossRatioOfTheProjectiveLine) {
+  const auto& projective = projective_fields();
   const auto ds = integrals::darboux_polynomials(projective, xs, Deadline());
   const auto inv = integrals::darboux_invariants(ds, xs);
   ASSERT_FALSE(inv.empty());
@@ -33,6 +40,7 @@ TEST(Darboux, CrossRatioOfTheProjectiveLine) {
 }
 
 TEST(Darboux, LogarithmsGiveAParticularSolution) {
+  const auto& projective = projective_fields();
   const auto ds = integrals::darboux_polynomials(projective, xs, Deadline());
   const std::vector<ex> rhs{0, x1 + x2 + x3 + x4};
   auto u = integrals::darboux_particular(ds, rhs, xs);
