@@ -73,6 +73,7 @@ idapbc_stage(core SOURCES lib/core/src/error.cpp lib/core/src/suggest.cpp
 idapbc_stage(expr SOURCES lib/expr/src/symbol_table.cpp lib/expr/src/parse.cpp
              lib/expr/src/algebra.cpp lib/expr/src/tex_name.cpp lib/expr/src/print.cpp
              lib/expr/src/trig.cpp lib/expr/src/cse.cpp lib/expr/src/compile.cpp
+             lib/expr/src/gave_up.cpp
              DEPS idapbc::core idapbc_cas)
 idapbc_stage(spec SOURCES lib/spec/src/source.cpp lib/spec/src/read_spec.cpp
              DEPS idapbc::expr ${IDAPBC_YAML})
@@ -95,7 +96,7 @@ idapbc_stage(control SOURCES lib/control/src/control.cpp lib/control/src/equilib
 idapbc_stage(simulate SOURCES lib/simulate/src/simulate.cpp
              DEPS idapbc::control Boost::headers)
 idapbc_stage(emit SOURCES lib/emit/src/json.cpp lib/emit/src/latex.cpp lib/emit/src/text.cpp
-             lib/emit/src/solution.cpp lib/emit/src/code.cpp
+             lib/emit/src/solution.cpp lib/emit/src/code.cpp lib/emit/src/names.cpp
              DEPS idapbc::simulate nlohmann_json::nlohmann_json)
 idapbc_stage(pipeline SOURCES lib/pipeline/src/pipeline.cpp
              DEPS idapbc::emit)

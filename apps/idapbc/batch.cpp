@@ -19,6 +19,8 @@
 
 #include <fmt/format.h>
 
+#include "idapbc/emit/names.hpp"
+
 extern char** environ;
 
 namespace idapbc::cli {
@@ -105,7 +107,7 @@ Outcome run_one(const BatchOptions& o, const std::string& file, const fs::path& 
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(slurp(out));
-  } catch (const std::exception&) {
+  } catch (const nlohmann::json::exception&) {
     r.status = r.exit_code == 2 ? "error" : r.exit_code == 3 ? "timeout" : "no-output";
     std::string first = r.stderr_text.substr(0, r.stderr_text.find('\n'));
     r.failure = first.empty() ? "no JSON result" : first;
@@ -137,7 +139,7 @@ Outcome run_one(const BatchOptions& o, const std::string& file, const fs::path& 
   } else if (r.exit_code != 0 && r.exit_code != 1) {
     r.failure = fmt::format("exit status {}", r.exit_code);
   }
-  if (r.status == "solved" && r.verified != "yes") r.failure += (r.failure.empty() ? "" : "; ") + std::string("solved but not verified");
+  if (r.status == emit::name(Status::solved) && r.verified != "yes") r.failure += (r.failure.empty() ? "" : "; ") + std::string("solved but not verified");
   r.pass = r.failure.empty();
   return r;
 }

@@ -18,6 +18,7 @@
 
 #include "batch.hpp"
 #include "idapbc/emit/code.hpp"
+#include "idapbc/emit/names.hpp"
 #include "idapbc/pipeline/pipeline.hpp"
 
 namespace {
@@ -144,7 +145,7 @@ int run_solve(const Options& o) {
   if (o.format == "c" || o.format == "python" || o.format == "matlab") {
     const auto& c = result.controller;
     if (!c || !c->chosen) {
-      std::string why = !c ? "the matching PDEs have no complete solution (status " + sol.status() + ")"
+      std::string why = !c ? "the matching PDEs have no complete solution (status " + std::string(idapbc::emit::name(sol.status())) + ")"
                            : c->equilibrium.reason.empty() ? c->reason : c->equilibrium.reason;
       std::cerr << o.spec << ": error[no_controller]: no controller to emit: " << why << "\n";
       return code(ExitCode::not_solved);
@@ -160,7 +161,7 @@ int run_solve(const Options& o) {
   int rc = write_output(o, text);
   if (rc != 0) return rc;
   if (sol.timed_out()) return code(ExitCode::timeout);
-  return sol.status() == "solved" ? code(ExitCode::ok) : code(ExitCode::not_solved);
+  return sol.status() == idapbc::Status::solved ? code(ExitCode::ok) : code(ExitCode::not_solved);
 }
 
 int run_simulate(const Options& o) {
@@ -172,7 +173,7 @@ int run_simulate(const Options& o) {
   for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
   const auto& c = result.controller;
   if (!c || !c->chosen) {
-    std::string why = !c ? "the matching PDEs have no complete solution (status " + sol.status() + ")"
+    std::string why = !c ? "the matching PDEs have no complete solution (status " + std::string(idapbc::emit::name(sol.status())) + ")"
                          : c->equilibrium.reason.empty() ? c->reason : c->equilibrium.reason;
     std::cerr << o.spec << ": error[no_controller]: nothing to simulate: " << why << "\n";
     return code(ExitCode::not_solved);

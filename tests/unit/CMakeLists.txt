@@ -2,6 +2,7 @@
 add_executable(unit_tests
   core/test_suggest.cpp core/test_error.cpp
   expr/test_parse.cpp expr/test_algebra.cpp expr/test_print.cpp expr/test_compile.cpp
+  expr/test_gave_up.cpp
   spec/test_read_spec.cpp
   model/test_model.cpp
   matching/test_matching.cpp matching/test_kinetic.cpp
@@ -11,7 +12,7 @@ add_executable(unit_tests
   integrals/test_darboux.cpp
   solution/test_solution.cpp
   control/test_equilibrium.cpp
-  emit/test_emit.cpp emit/test_code.cpp)
+  emit/test_emit.cpp emit/test_code.cpp emit/test_names.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(unit_tests PRIVATE IDAPBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(unit_tests PRIVATE idapbc::pipeline GTest::gtest_main idapbc_warnings)

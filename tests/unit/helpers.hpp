@@ -3,11 +3,19 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 
 #include "idapbc/core/error.hpp"
+#include "idapbc/emit/names.hpp"
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/pipeline/pipeline.hpp"
+
+namespace idapbc {
+// Outcomes in failure messages by their names (found by GoogleTest through ADL).
+inline void PrintTo(Status s, std::ostream* os) { *os << emit::name(s); }
+inline void PrintTo(Evidence e, std::ostream* os) { *os << emit::name(e); }
+}  // namespace idapbc
 
 namespace idapbc::test {
 

@@ -62,7 +62,7 @@ matrix left_solve(const matrix& g, const matrix& w) {
 }
 
 bool complete(const solution::Solved& s) {
-  return s.status == "solved" && s.verified && !s.implicit && s.particular && !s.multiplier;
+  return s.status == Status::solved && s.verified && !s.implicit && s.particular && !s.multiplier;
 }
 
 // Phi(xi) with Phi an undetermined function.
@@ -84,18 +84,21 @@ ex tidy(const ex& e) { return expr::tree_size(e, 400) < 400 ? GiNaC::normal(e) :
 
 void verify(Law& c, const matrix& residual, const Deadline& deadline) {
   c.closed_loop_verified = true;
-  c.verified_by = "symbolic";
+  c.verified_by = Evidence::symbolic;
   for (unsigned i = 0; i < residual.rows(); ++i) {
     deadline.check();
     const ex& r = residual(i, 0);
-    std::string ev = expr::tree_size(r, 2000) < 2000 ? expr::zero_evidence(r)
-                                                    : (expr::numerically_zero(r) ? "numeric" : "");
-    if (ev.empty()) {
+    std::optional<Evidence> ev;
+    if (expr::tree_size(r, 2000) < 2000)
+      ev = expr::zero_evidence(r);
+    else if (expr::numerically_zero(r))
+      ev = Evidence::numeric;
+    if (!ev) {
       c.closed_loop_verified = false;
-      c.verified_by.clear();
+      c.verified_by = Evidence::none;
       return;
     }
-    if (ev == "numeric") c.verified_by = "numeric";
+    if (*ev == Evidence::numeric) c.verified_by = Evidence::numeric;
   }
 }
 
@@ -161,7 +164,7 @@ std::optional<Controller> build(const solution::Solution& sol, const Deadline& d
   const model::Model& m = sol.pfaffian.matching.model;
   const bool mech = m.spec.kind == spec::Kind::mechanical;
   if (sol.solutions.empty()) return std::nullopt;
-  if (mech && sol.kinetic && (sol.kinetic->status != "solved" || !sol.kinetic->verified)) return std::nullopt;
+  if (mech && sol.kinetic && (sol.kinetic->status != Status::solved || !sol.kinetic->verified)) return std::nullopt;
   const solution::Solved& s = mech ? sol.solutions.back() : sol.solutions[0];
   if (!complete(s)) return std::nullopt;
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
 #include "idapbc/expr/parse.hpp"
 #include "idapbc/expr/print.hpp"
 #include "idapbc/model/model.hpp"
@@ -193,12 +194,7 @@ Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline&
   }
   GiNaC::exmap asol;
   if (k > 0) {
-    ex sol;
-    try {
-      sol = GiNaC::lsolve(eqs, unknowns);
-    } catch (const std::exception&) {
-      sol = GiNaC::lst{};
-    }
+    const ex sol = expr::cas_attempt([&] { return GiNaC::lsolve(eqs, unknowns); }).value_or(GiNaC::lst{});
     for (std::size_t j = 0; j < sol.nops(); ++j) asol[sol.op(j).lhs()] = sol.op(j).rhs();
     for (auto& [sym, val] : asol) val = GiNaC::normal(val.subs(asol));
     for (const auto& sym : a)
@@ -214,7 +210,7 @@ Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline&
   }
   bool exact = true, approximately = true;
   for (const ex& r : residual) {
-    if (!expr::zero_evidence(r).empty()) continue;
+    if (expr::zero_evidence(r)) continue;
     exact = false;
     auto v = expr::evaluate(r, s.parameters);
     if (!v || std::abs(*v) > 1e-9) approximately = false;
@@ -292,18 +288,17 @@ Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline&
 void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC::symbol>& x,
                    const GiNaC::exmap& point, const GiNaC::exmap& parameters, const Deadline& deadline) {
   bool zero = true;
-  e.grad_verified_by = "symbolic";
+  e.grad_verified_by = Evidence::symbolic;
   for (const auto& xi : x) {
     deadline.check();
     ex g = at(H_d.diff(xi), point);
-    std::string ev = expr::zero_evidence(g);
-    if (!ev.empty()) {
-      if (ev == "numeric" && e.grad_verified_by == "symbolic") e.grad_verified_by = "numeric";
+    if (const auto ev = expr::zero_evidence(g)) {
+      if (*ev == Evidence::numeric && e.grad_verified_by == Evidence::symbolic) e.grad_verified_by = Evidence::numeric;
       continue;
     }
     auto v = expr::evaluate(g, parameters);
     if (v && std::abs(*v) <= 1e-9) {
-      e.grad_verified_by = "numeric at the parameter values";
+      e.grad_verified_by = Evidence::numeric_at_values;
       continue;
     }
     zero = false;

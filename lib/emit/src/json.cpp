@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "idapbc/emit/emit.hpp"
+#include "idapbc/emit/names.hpp"
 #include "idapbc/expr/print.hpp"
 
 namespace idapbc::emit {
@@ -28,7 +29,7 @@ nlohmann::json pdes_json(const pfaffian::Pfaffian& p) {
   if (!s.title.empty()) j["title"] = s.title;
   if (!s.source.empty()) j["source"] = s.source;
   j["kind"] = spec::id(s.kind);
-  j["status"] = "derived";
+  j["status"] = name(Status::derived);
   if (s.kind != spec::Kind::pde) {
     nlohmann::json a = nlohmann::json::array();
     for (unsigned i = 0; i < m.annihilator.rows(); ++i) {

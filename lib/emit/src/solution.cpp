@@ -4,12 +4,19 @@
 #include <sstream>
 
 #include "idapbc/emit/emit.hpp"
+#include "idapbc/emit/names.hpp"
 #include "idapbc/expr/print.hpp"
 #include "idapbc/expr/tex_name.hpp"
 
 namespace idapbc::emit {
 
 namespace {
+
+// A solution with something to show: the general solution, its verification.
+bool found(const solution::Solved& s) { return s.status == Status::solved || s.status == Status::partial; }
+
+// "yes (symbolic)" or "no".
+std::string yes_by(bool verified, Evidence by) { return verified ? "yes (" + std::string(name(by)) + ")" : "no"; }
 
 std::string vars_of(const solution::Solved& s) {
   std::string v;
@@ -57,7 +64,7 @@ nlohmann::json equilibrium_json(const control::Equilibrium& e) {
   }
   if (e.kappa) j["kappa"] = to_string(*e.kappa);
   j["grad_zero"] = e.grad_zero ? nlohmann::json(*e.grad_zero) : nlohmann::json(nullptr);
-  if (e.grad_zero && *e.grad_zero) j["grad_zero_verified_by"] = e.grad_verified_by;
+  if (e.grad_zero && *e.grad_zero) j["grad_zero_verified_by"] = name(e.grad_verified_by);
   j["hessian_positive"] = e.hessian_positive ? nlohmann::json(*e.hessian_positive) : nlohmann::json(nullptr);
   if (!e.eigenvalues.empty()) j["hessian_eigenvalues"] = numbers(e.eigenvalues);
   if (!e.restricted_hessian.empty()) {
@@ -88,12 +95,12 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
       combos.push_back(cj);
     }
   }
-  j["status"] = sol.status();
+  j["status"] = name(sol.status());
   j["solutions"] = nlohmann::json::array();
   for (const auto& s : sol.solutions) {
     nlohmann::json e;
     e["unknown"] = s.unknown.get_name();
-    e["status"] = s.status;
+    e["status"] = name(s.status);
     if (!s.reason.empty()) e["reason"] = s.reason;
     e["variables"] = nlohmann::json::array();
     for (const auto& v : s.variables) e["variables"].push_back(v.get_name());
@@ -108,11 +115,11 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     }
     e["particular"] = s.particular ? nlohmann::json(to_string(*s.particular)) : nlohmann::json(nullptr);
     if (s.particular) e["particular_method"] = s.particular_method;
-    if ((s.status == "solved" || s.status == "partial") && (s.particular || s.implicit))
+    if (found(s) && (s.particular || s.implicit))
       e["general"] = solution::general_solution(s);
     if (s.obstruction) e["obstruction"] = to_string(*s.obstruction);
-    e["verified"] = s.verified && (s.status == "solved" || s.status == "partial");
-    if (e["verified"]) e["verified_by"] = s.verified_by;
+    e["verified"] = s.verified && found(s);
+    if (e["verified"]) e["verified_by"] = name(s.verified_by);
     j["solutions"].push_back(e);
     if (s.obstruction) j["obstruction"] = to_string(*s.obstruction);
   }
@@ -122,13 +129,13 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     j["M_d"] = matrix_json(model.M_d);
     j["J_2"] = matrix_json(GiNaC::matrix(model.M_d.rows(), model.M_d.cols()));
     if (!sol.solutions.empty() && sol.solutions.back().particular &&
-        (sol.solutions.back().status == "solved" || sol.solutions.back().status == "partial"))
+        found(sol.solutions.back()))
       j["V_d"] = solution::general_solution(sol.solutions.back());
   }
   if (sol.kinetic) {
     const auto& k = *sol.kinetic;
     nlohmann::json kj;
-    kj["status"] = k.status;
+    kj["status"] = name(k.status);
     if (!k.reason.empty()) kj["reason"] = k.reason;
     kj["conditions"] = nlohmann::json::array();
     for (const auto& c : k.conditions) kj["conditions"].push_back(to_string(c));
@@ -136,7 +143,7 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     if (k.pde) {
       kj["invariants"] = nlohmann::json::array();
       for (const auto& inv : k.pde->invariants) kj["invariants"].push_back(to_string(inv.value));
-      kj["pde_status"] = k.pde->status;
+      kj["pde_status"] = name(k.pde->status);
     }
     if (!k.family.empty()) kj["family"] = k.family;
     if (k.solution) kj["solution"] = to_string(*k.solution);
@@ -146,7 +153,7 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     if (k.M_d_positive) kj["M_d_positive_at_equilibrium"] = *k.M_d_positive;
     kj["verified"] = k.verified;
     j["kinetic"] = kj;
-    if (!sol.solutions.empty() && sol.solutions.back().status != "unsolved" && sol.solutions.back().particular)
+    if (!sol.solutions.empty() && sol.solutions.back().status != Status::unsolved && sol.solutions.back().particular)
       j["V_d"] = solution::general_solution(sol.solutions.back());
   }
   if (c && !c->general.u.empty()) {
@@ -156,7 +163,7 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     cj["u"] = nlohmann::json::array();
     for (const auto& u : law.u) cj["u"].push_back(to_string(u));
     cj["closed_loop_verified"] = law.closed_loop_verified;
-    if (law.closed_loop_verified) cj["verified_by"] = law.verified_by;
+    if (law.closed_loop_verified) cj["verified_by"] = name(law.verified_by);
     cj["Phi"] = c->equilibrium.Phi && c->chosen ? to_string(*c->equilibrium.Phi)
                                                 : "free: any smooth function of the invariants";
     cj["H_d_general"] = to_string(c->general.H_d);
@@ -216,7 +223,7 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
   std::ostringstream os;
   os << pdes_text(sol.pfaffian);
   for (const auto& s : sol.solutions) {
-    os << fmt::format("status: {}{}\n", s.status, s.reason.empty() ? "" : " (" + s.reason + ")");
+    os << fmt::format("status: {}{}\n", name(s.status), s.reason.empty() ? "" : " (" + s.reason + ")");
     os << fmt::format("  closure rank {}, {} invariant{} expected in ({})\n", s.closure_rank,
                       s.expected_invariants, s.expected_invariants == 1 ? "" : "s", vars_of(s));
     for (const auto& inv : s.invariants)
@@ -224,20 +231,20 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
     if (s.particular)
       os << "  particular: " << to_string(*s.particular) << "    [" << s.particular_method << "]\n";
     if (s.obstruction) os << "  obstruction: " << to_string(*s.obstruction) << "\n";
-    if ((s.status == "solved" || s.status == "partial") && (s.particular || s.implicit)) {
+    if (found(s) && (s.particular || s.implicit)) {
       os << "  general: " << (s.implicit ? "" : s.unknown.get_name() + " = ")
          << solution::general_solution(s) << "\n";
-      os << "  verified: " << (s.verified ? "yes (" + s.verified_by + ")" : "no") << "\n";
+      os << "  verified: " << yes_by(s.verified, s.verified_by) << "\n";
     }
   }
   if (sol.kinetic) {
     const auto& k = *sol.kinetic;
-    os << "kinetic-energy matching: " << k.status << (k.reason.empty() ? "" : " (" + k.reason + ")") << "\n";
+    os << "kinetic-energy matching: " << name(k.status) << (k.reason.empty() ? "" : " (" + k.reason + ")") << "\n";
     for (const auto& c : k.conditions) os << "  condition: " << to_string(c) << " = 0\n";
     if (!k.family.empty()) os << "  family: " << k.family << "\n";
     if (k.solution) os << "  chosen: " << k.function << " = " << to_string(*k.solution) << "  [" << k.choice << "]\n";
     if (k.M_d_positive) os << "  M_d positive definite at the equilibrium: " << (*k.M_d_positive ? "yes" : "no") << "\n";
-    if (k.status == "solved") os << "  verified (for all p, with J_2): " << (k.verified ? "yes" : "no") << "\n";
+    if (k.status == Status::solved) os << "  verified (for all p, with J_2): " << (k.verified ? "yes" : "no") << "\n";
   }
   if (c && !c->general.u.empty()) {
     const auto& e = c->equilibrium;
@@ -245,11 +252,11 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
     if (c->chosen && e.Phi) os << "Phi = " << to_string(*e.Phi) << (e.user_Phi ? "    [from the spec]\n" : "    [chosen]\n");
     os << "H_d = " << to_string(law.H_d) << "\n";
     for (std::size_t i = 0; i < law.u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(law.u[i]) << "\n";
-    os << "closed loop = target: " << (law.closed_loop_verified ? "yes (" + law.verified_by + ")" : "no") << "\n";
+    os << "closed loop = target: " << yes_by(law.closed_loop_verified, law.verified_by) << "\n";
     os << "equilibrium: " << (e.assignable ? "assigned" : "not assigned");
     if (!e.reason.empty()) os << " (" << e.reason << ")";
     os << "\n";
-    if (e.grad_zero) os << "  grad H_d(x*) = 0: " << (*e.grad_zero ? "yes (" + e.grad_verified_by + ")" : "no") << "\n";
+    if (e.grad_zero) os << "  grad H_d(x*) = 0: " << yes_by(*e.grad_zero, e.grad_verified_by) << "\n";
     if (!e.eigenvalues.empty()) {
       os << "  Hessian eigenvalues at x*:";
       for (double v : e.eigenvalues) os << fmt::format(" {:.6g}", v);
@@ -275,7 +282,7 @@ std::string solution_latex(const solution::Solution& sol, bool standalone,
     const std::string u = expr::tex_name(s.unknown.get_name());
     if (s.particular) lines.push_back(fmt::format("  {}^{{p}} &= {}", u, to_latex(*s.particular)));
     if (s.obstruction) lines.push_back(fmt::format("  \\text{{obstruction}} &= {}", to_latex(*s.obstruction)));
-    if (s.status == "solved" || s.status == "partial")
+    if (found(s))
       lines.push_back(fmt::format("  {} &= {}", s.implicit ? "0" : u,
                                   s.implicit ? solution::general_solution(s, expr::Style::latex).substr(0, solution::general_solution(s, expr::Style::latex).size() - 4)
                                              : solution::general_solution(s, expr::Style::latex)));

@@ -1,6 +1,7 @@
 // Simplification, zero tests and row cleaning (see algebra.hpp).
 #include "idapbc/expr/algebra.hpp"
 
+#include "idapbc/expr/gave_up.hpp"
 #include "idapbc/expr/print.hpp"
 
 #include <algorithm>
@@ -70,20 +71,20 @@ GiNaC::exset unknown_function_calls(const GiNaC::ex& e) {
 
 namespace {
 
+// `e` itself when GiNaC gives up on it.
 GiNaC::ex normal_form(const GiNaC::ex& e) {
-  try {
-    GiNaC::ex n = GiNaC::normal(e);
-    if (n.is_zero() || (!n.has(GiNaC::sin(GiNaC::wild())) && !n.has(GiNaC::cos(GiNaC::wild())) &&
-                           !n.has(GiNaC::tan(GiNaC::wild()))))
-      return n;
-    GiNaC::ex t = n.subs(GiNaC::tan(GiNaC::wild()) == GiNaC::sin(GiNaC::wild()) / GiNaC::cos(GiNaC::wild()));
-    t = GiNaC::normal(expand_trig(t)).numer().expand();
-    t = t.subs(GiNaC::pow(GiNaC::sin(GiNaC::wild()), 2) == 1 - GiNaC::pow(GiNaC::cos(GiNaC::wild()), 2),
-               GiNaC::subs_options::algebraic);
-    return GiNaC::normal(t);
-  } catch (const std::exception&) {
-    return e;
-  }
+  return cas_attempt([&] {
+           GiNaC::ex n = GiNaC::normal(e);
+           if (n.is_zero() || (!n.has(GiNaC::sin(GiNaC::wild())) && !n.has(GiNaC::cos(GiNaC::wild())) &&
+                                  !n.has(GiNaC::tan(GiNaC::wild()))))
+             return n;
+           GiNaC::ex t = n.subs(GiNaC::tan(GiNaC::wild()) == GiNaC::sin(GiNaC::wild()) / GiNaC::cos(GiNaC::wild()));
+           t = GiNaC::normal(expand_trig(t)).numer().expand();
+           t = t.subs(GiNaC::pow(GiNaC::sin(GiNaC::wild()), 2) == 1 - GiNaC::pow(GiNaC::cos(GiNaC::wild()), 2),
+                      GiNaC::subs_options::algebraic);
+           return GiNaC::normal(t);
+         })
+      .value_or(e);
 }
 
 // Unknown function calls with their arguments in normal form, so that
@@ -139,14 +140,11 @@ bool numerically_zero_impl(const GiNaC::ex& n0) {
   const GiNaC::numeric tol = GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(10), -35));
   int zeros = 0;
   for (int attempt = 0; attempt < 30 && zeros < 20; ++attempt) {
-    try {
-      GiNaC::ex v = values.next();
-      if (!GiNaC::is_a<GiNaC::numeric>(v)) return false;
-      if (GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) > tol) return false;
-      ++zeros;
-    } catch (const std::exception&) {
-      // a pole at this point: try another
-    }
+    const auto v = cas_attempt([&] { return values.next(); });
+    if (!v) continue;  // a pole at this point: try another
+    if (!GiNaC::is_a<GiNaC::numeric>(*v)) return false;
+    if (GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(*v)) > tol) return false;
+    ++zeros;
   }
   return zeros >= 20;
 }
@@ -159,25 +157,23 @@ bool clearly_nonzero(const GiNaC::ex& e) {
   DigitsGuard digits(50);
   const GiNaC::numeric tol = GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(10), -20));
   for (int attempt = 0; attempt < 3; ++attempt) {
-    try {
-      GiNaC::ex v = values.next();
-      if (!GiNaC::is_a<GiNaC::numeric>(v)) return false;
-      return GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) > tol;
-    } catch (const std::exception&) {
-      // a pole at this point: try another
-    }
+    const auto v = cas_attempt([&] { return values.next(); });
+    if (!v) continue;  // a pole at this point: try another
+    if (!GiNaC::is_a<GiNaC::numeric>(*v)) return false;
+    return GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(*v)) > tol;
   }
   return false;
 }
 
 }  // namespace
 
-std::string zero_evidence(const GiNaC::ex& e) {
-  if (e.is_zero()) return "symbolic";
-  if (clearly_nonzero(e)) return "";
+std::optional<Evidence> zero_evidence(const GiNaC::ex& e) {
+  if (e.is_zero()) return Evidence::symbolic;
+  if (clearly_nonzero(e)) return std::nullopt;
   GiNaC::ex n = normal_form(e);
-  if (n.is_zero()) return "symbolic";
-  return numerically_zero_impl(n) ? "numeric" : "";
+  if (n.is_zero()) return Evidence::symbolic;
+  if (numerically_zero_impl(n)) return Evidence::numeric;
+  return std::nullopt;
 }
 
 bool numerically_zero(const GiNaC::ex& e) { return e.is_zero() || numerically_zero_impl(e); }
@@ -188,7 +184,7 @@ std::size_t tree_size(const GiNaC::ex& e, std::size_t cap) {
   return n;
 }
 
-bool vanishes(const GiNaC::ex& e) { return !zero_evidence(e).empty(); }
+bool vanishes(const GiNaC::ex& e) { return zero_evidence(e).has_value(); }
 
 // exp(a + c log g) = exp(a) g^c, so that integrating factors stay algebraic.
 namespace {
@@ -390,7 +386,7 @@ bool depends_on(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& symbols) {
 }
 
 std::optional<double> evaluate(const GiNaC::ex& e, const GiNaC::exmap& point) {
-  try {
+  return cas_attempt([&]() -> std::optional<double> {
     DigitsGuard digits(30);
     GiNaC::ex v = GiNaC::evalf(e.subs(point, GiNaC::subs_options::no_pattern));
     if (!GiNaC::is_a<GiNaC::numeric>(v)) return std::nullopt;
@@ -400,9 +396,7 @@ std::optional<double> evaluate(const GiNaC::ex& e, const GiNaC::exmap& point) {
       return n.real().to_double();
     }
     return n.to_double();
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  });
 }
 
 void clean_row(std::vector<GiNaC::ex>& row) {

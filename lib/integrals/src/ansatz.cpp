@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
 
 namespace idapbc::integrals {
 
@@ -435,12 +436,9 @@ std::optional<std::pair<ex, GiNaC::lst>> solve(const std::vector<Operator>& ops,
   if (eqs.nops() == 0) {
     sol = GiNaC::lst{};
   } else {
-    try {
-      sol = GiNaC::lsolve(eqs, cs);
-    } catch (const std::exception&) {
-      return std::nullopt;
-    }
-    if (sol.nops() == 0) return std::nullopt;  // inconsistent
+    const auto solved = expr::cas_attempt([&] { return GiNaC::lsolve(eqs, cs); });
+    if (!solved || solved->nops() == 0) return std::nullopt;  // given up, or inconsistent
+    sol = *solved;
   }
   ex u = 0;
   for (std::size_t k = 0; k < basis.size(); ++k) u += csyms[k] * basis[k];
@@ -506,7 +504,7 @@ std::vector<GiNaC::ex> log_atoms(const std::vector<Operator>& ops, const std::ve
   for (std::size_t a = 0; a < ops.size() && a < rhs.size(); ++a)
     for (const auto& P : ops[a].coefficients) {
       if (P.is_zero()) continue;
-      try {
+      expr::cas_attempt([&] {
         GiNaC::exmap repl;
         const ex den = GiNaC::normal(rhs[a] / P).denom();
         const ex f = GiNaC::factor(den.to_polynomial(repl)).subs(repl, GiNaC::subs_options::no_pattern);
@@ -514,8 +512,7 @@ std::vector<GiNaC::ex> log_atoms(const std::vector<Operator>& ops, const std::ve
         for (std::size_t i = 0; i < fs.nops(); ++i)
           add(GiNaC::is_a<GiNaC::power>(fs.op(i)) && GiNaC::is_a<GiNaC::numeric>(fs.op(i).op(1)) ? fs.op(i).op(0)
                                                                                                  : fs.op(i));
-      } catch (const std::exception&) {
-      }
+      });
     }
   return out;
 }
@@ -526,12 +523,13 @@ std::vector<GiNaC::ex> denominator_factors(const std::vector<Operator>& ops, con
   for (std::size_t a = 0; a < ops.size() && a < rhs.size(); ++a)
     for (const auto& P : ops[a].coefficients) {
       if (P.is_zero() || rhs[a].is_zero()) continue;
-      try {
+      // GiNaC may give up on a denominator (a heuristic gcd): no candidate from it.
+      expr::cas_attempt([&] {
         const ex den = GiNaC::normal(rhs[a] / P).denom();
-        if (!expr::depends_on(den, x)) continue;
+        if (!expr::depends_on(den, x)) return;
         bool polynomial = true;
         for (const auto& v : x) polynomial = polynomial && den.is_polynomial(v);
-        if (!polynomial) continue;
+        if (!polynomial) return;
         const ex fac = GiNaC::factor(den);
         const ex fs = GiNaC::is_a<GiNaC::mul>(fac) ? fac : GiNaC::lst{fac};
         for (std::size_t i = 0; i < fs.nops(); ++i) {
@@ -546,9 +544,7 @@ std::vector<GiNaC::ex> denominator_factors(const std::vector<Operator>& ops, con
             }
           if (!seen) counted.push_back({b, 1});
         }
-      } catch (const std::exception&) {
-        // GiNaC gave up on this denominator (a heuristic gcd): no candidate from it.
-      }
+      });
     }
   std::stable_sort(counted.begin(), counted.end(), [](const auto& p, const auto& q) { return p.second > q.second; });
   std::vector<ex> out;

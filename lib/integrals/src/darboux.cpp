@@ -2,6 +2,7 @@
 #include "idapbc/integrals/darboux.hpp"
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
 #include "idapbc/expr/print.hpp"
 #include "idapbc/integrals/first_integrals.hpp"
 
@@ -79,7 +80,8 @@ std::vector<DarbouxPolynomial> darboux_polynomials(const std::vector<Operator>& 
     for (const auto& s : seen) dup = dup || !expr::depends_on(GiNaC::normal(F / s), x);
     if (dup) continue;
     seen.push_back(F);
-    try {
+    // GiNaC may give up on a candidate (a heuristic gcd): it is not used.
+    expr::cas_attempt([&] {
       DarbouxPolynomial d{F, {}};
       bool ok = true;
       for (const auto& op : ops) {
@@ -93,9 +95,7 @@ std::vector<DarbouxPolynomial> darboux_polynomials(const std::vector<Operator>& 
         d.cofactors.push_back(lambda);
       }
       if (ok) out.push_back(d);
-    } catch (const std::exception&) {
-      // GiNaC gave up on this candidate (a heuristic gcd): it is not used.
-    }
+    });
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
 #include "idapbc/integrals/darboux.hpp"
 #include "idapbc/integrals/multipliers.hpp"
 #include "idapbc/integrals/ode.hpp"
@@ -281,25 +282,18 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
   Collector col(ops, x, wanted);
   if (wanted == 0) return {};
   // A stage that GiNaC gives up inside (it throws on some inputs, such as a heuristic gcd on
-  // a term order that depends on the run) contributes nothing; the next one is tried.
-  auto attempt = [](auto&& stage) {
-    try {
-      stage();
-    } catch (const Timeout&) {
-      throw;
-    } catch (const std::exception&) {
-    }
-  };
+  // a term order that depends on the run) contributes nothing; the next one is tried
+  // (expr::cas_attempt).
   // 1-2. Zero coefficients and closed pairs, field by field.
   std::vector<std::vector<Invariant>> per_op;
   for (const auto& op : ops) {
     per_op.emplace_back();
-    attempt([&] { per_op.back() = pair_integrals(op, x, deadline); });
-    for (const auto& inv : per_op.back()) attempt([&] { col.offer(inv.value, inv.method, inv.multipliers); });
+    expr::cas_attempt([&] { per_op.back() = pair_integrals(op, x, deadline); });
+    for (const auto& inv : per_op.back()) expr::cas_attempt([&] { col.offer(inv.value, inv.method, inv.multipliers); });
     if (col.done()) return col.found();
   }
   // 3. Constant coefficients after a complete set of one field.
-  for (std::size_t a = 0; a < ops.size() && ops.size() > 1 && !col.done(); ++a) attempt([&] {
+  for (std::size_t a = 0; a < ops.size() && ops.size() > 1 && !col.done(); ++a) expr::cas_attempt([&] {
     std::vector<ex> psi;
     for (const auto& inv : per_op[a]) {
       std::vector<ex> t = psi;
@@ -353,7 +347,7 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
   // 4. Undetermined coefficients.
   for (int d = 1; d <= 4 && !col.done(); ++d) {
     deadline.check();
-    attempt([&] {
+    expr::cas_attempt([&] {
       for (const auto& phi : ansatz_invariants(ops, x, d, deadline)) {
         col.offer(phi, "undetermined coefficients, degree " + std::to_string(d));
         if (col.done()) break;
@@ -363,7 +357,7 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
   // 4b. Time functions: tau_a - tau_b (helices, spirals: the angle of a rotation).
   for (const auto& op : ops) {
     if (col.done()) break;
-    attempt([&] {
+    expr::cas_attempt([&] {
       for (const auto& r : time_invariants(time_functions(op, x, deadline, values))) {
         col.offer(r.value, "time functions: " + r.method);
         if (col.done()) break;
@@ -371,7 +365,7 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
     });
   }
   // 4c. Products of powers of Darboux polynomials (rational invariants such as a cross-ratio).
-  if (!col.done()) attempt([&] {
+  if (!col.done()) expr::cas_attempt([&] {
     for (const auto& phi : darboux_invariants(darboux_polynomials(ops, x, deadline), x)) {
       col.offer(phi, "Darboux polynomials: a product of their powers");
       if (col.done()) break;
@@ -380,7 +374,7 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
   // 5. Multiplier combinations (logarithmic, or integrable by the staged method).
   for (const auto& op : ops) {
     if (col.done()) break;
-    attempt([&] {
+    expr::cas_attempt([&] {
       for (const auto& r : multiplier_invariants(op, x, deadline)) {
         col.offer(r.value, "multipliers (" + r.method + ")", r.multipliers);
         if (col.done()) break;

@@ -2,6 +2,7 @@
 #include "idapbc/integrals/multipliers.hpp"
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
 #include "idapbc/integrals/ode.hpp"
 #include "idapbc/integrals/quadrature.hpp"
 
@@ -119,12 +120,9 @@ std::vector<std::vector<ex>> null_vectors(const std::vector<ex>& tmpl, const std
   }
   ex sol = GiNaC::lst{};
   if (eqs.nops() > 0) {
-    try {
-      sol = GiNaC::lsolve(eqs, unknowns);
-    } catch (const std::exception&) {
-      return {};
-    }
-    if (sol.nops() == 0) return {};
+    const auto solved = expr::cas_attempt([&] { return GiNaC::lsolve(eqs, unknowns); });
+    if (!solved || solved->nops() == 0) return {};
+    sol = *solved;
   }
   std::vector<ex> general;
   for (const auto& t : tmpl) general.push_back(t.subs(sol, GiNaC::subs_options::no_pattern));
@@ -150,7 +148,7 @@ std::vector<std::vector<ex>> null_vectors(const std::vector<ex>& tmpl, const std
 
 std::optional<PfaffianIntegral> integrate_pfaffian(const std::vector<GiNaC::ex>& lambda,
                                                    const std::vector<GiNaC::symbol>& x) {
-  try {
+  return expr::cas_attempt([&]() -> std::optional<PfaffianIntegral> {
     if (exact(lambda, x)) {
       auto phi = potential(lambda, x);
       if (!phi || !depends_on_any(*phi, x)) return std::nullopt;
@@ -175,9 +173,8 @@ std::optional<PfaffianIntegral> integrate_pfaffian(const std::vector<GiNaC::ex>&
                                           x[h].get_name() + " fixed",
                                 lambda};
     }
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
+    return std::nullopt;
+  });
 }
 
 std::vector<PfaffianIntegral> multiplier_invariants(const Operator& op,
@@ -191,11 +188,12 @@ std::vector<PfaffianIntegral> multiplier_invariants(const Operator& op,
   // Polynomial coefficients over a common denominator.
   std::vector<ex> P;
   ex L = 1;
-  try {
+  // False when a coefficient is no rational function of x (or GiNaC gives up on it).
+  auto over_common_denominator = [&] {
     std::vector<ex> num, den;
     for (const auto& c : op.coefficients) {
       const ex nd = GiNaC::normal(c).numer_denom();
-      if (!nd.op(0).is_polynomial(vars) || !nd.op(1).is_polynomial(vars)) return out;
+      if (!nd.op(0).is_polynomial(vars) || !nd.op(1).is_polynomial(vars)) return false;
       num.push_back(nd.op(0));
       den.push_back(nd.op(1));
     }
@@ -203,9 +201,9 @@ std::vector<PfaffianIntegral> multiplier_invariants(const Operator& op,
     for (const auto& d : den) L = GiNaC::lcm(L, d.to_rational(repl));
     L = L.subs(repl, GiNaC::subs_options::no_pattern);
     for (std::size_t i = 0; i < n; ++i) P.push_back(GiNaC::normal(num[i] * L / den[i]));
-  } catch (const std::exception&) {
-    return out;
-  }
+    return true;
+  };
+  if (!expr::cas_attempt(over_common_denominator).value_or(false)) return out;
   auto offer = [&](const PfaffianIntegral& r) {
     ex Xphi = 0;
     for (std::size_t i = 0; i < n; ++i) Xphi += op.coefficients[i] * r.value.diff(x[i]);

@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
 #include "idapbc/integrals/quadrature.hpp"
 
 namespace idapbc::integrals {
@@ -183,7 +184,7 @@ std::optional<ex> homogeneous(const ex& F, const symbol& x, const symbol& y) {
 
 std::optional<OdeIntegral> ode_first_integral(const GiNaC::ex& Px, const GiNaC::ex& Py,
                                               const GiNaC::symbol& x, const GiNaC::symbol& y) {
-  try {
+  return expr::cas_attempt([&]() -> std::optional<OdeIntegral> {
     if (Py.is_zero()) return OdeIntegral{y, "zero coefficient"};
     if (Px.is_zero()) return OdeIntegral{x, "zero coefficient"};
     const ex F = GiNaC::normal(Py / Px);
@@ -207,9 +208,8 @@ std::optional<OdeIntegral> ode_first_integral(const GiNaC::ex& Px, const GiNaC::
       auto r = t.f();
       if (r && annihilates(*r, Px, Py, x, y)) return OdeIntegral{*r, t.name};
     }
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
+    return std::nullopt;
+  });
 }
 
 }  // namespace idapbc::integrals

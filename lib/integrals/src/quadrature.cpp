@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
 
 namespace idapbc::integrals {
 
@@ -124,14 +125,9 @@ std::optional<ex> rational(const ex& f, const symbol& x, int depth) {
   ex poly = GiNaC::normal(ansatz * den - r).expand();
   GiNaC::lst eqs;
   for (int i = poly.ldegree(x); i <= poly.degree(x); ++i) eqs.append(poly.coeff(x, i) == 0);
-  ex sol;
-  try {
-    sol = GiNaC::lsolve(eqs, unknowns);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (sol.nops() != unknowns.nops()) return std::nullopt;
-  ex parts = ansatz.subs(sol);
+  const auto sol = expr::cas_attempt([&] { return GiNaC::lsolve(eqs, unknowns); });
+  if (!sol || sol->nops() != unknowns.nops()) return std::nullopt;
+  ex parts = ansatz.subs(*sol);
   // Integrate each simple fraction.
   ex pe = parts.expand();
   ex terms = GiNaC::is_a<GiNaC::add>(pe) ? pe : GiNaC::lst{pe};
@@ -238,13 +234,8 @@ std::optional<ex> raw(const ex& f, const symbol& x, int depth) {
 }  // namespace
 
 std::optional<GiNaC::ex> integrate(const GiNaC::ex& f, const GiNaC::symbol& x) {
-  std::optional<ex> r;
-  try {
-    // Symbolic exponents meet the power rule: x^2 exp(-n log x) = x^(2 - n).
-    r = raw(expr::exp_to_power(expr::merge_exp(f)), x, 0);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  // Symbolic exponents meet the power rule: x^2 exp(-n log x) = x^(2 - n).
+  const std::optional<ex> r = expr::cas_attempt([&] { return raw(expr::exp_to_power(expr::merge_exp(f)), x, 0); });
   if (!r) return std::nullopt;
   if (!expr::vanishes(r->diff(x) - f)) return std::nullopt;
   return *r;

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
 #include "idapbc/integrals/first_integrals.hpp"
 #include "idapbc/integrals/quadrature.hpp"
 
@@ -99,7 +100,8 @@ class Candidates {
 
   void offer(ex psi, const std::string& origin) {
     if (out_.size() >= kMaxTimeFunctions || !expr::depends_on(psi, x_)) return;
-    try {
+    // GiNaC may give up on a candidate (a heuristic gcd): it is not offered.
+    expr::cas_attempt([&] {
       // psi = k log F (k free of x): log F, with the rate divided by k.
       ex k = 1;
       if (GiNaC::is_a<GiNaC::mul>(psi)) {
@@ -121,9 +123,7 @@ class Candidates {
       const ex g = GiNaC::normal(apply(op_, psi, x_) / k);
       if (expr::vanishes(g) || !expr::vanishes(apply(op_, g, x_))) return;
       out_.push_back({psi, g, origin});
-    } catch (const std::exception&) {
-      // GiNaC gave up on this candidate (a heuristic gcd): it is not offered.
-    }
+    });
   }
 
   std::vector<TimeFunction> take() { return std::move(out_); }
@@ -236,13 +236,12 @@ std::vector<TimeInvariant> time_invariants(const std::vector<TimeFunction>& ts) 
       const bool log_b = is_log(ts[b].psi);
       // Each unordered pair once, the logarithm (if any) in front, to be exponentiated.
       if (log_a == log_b ? b < a : !log_a) continue;
-      try {
+      expr::cas_attempt([&] {
         const ex ratio = GiNaC::normal(ts[a].rate / ts[b].rate);
         const ex value = log_a ? ts[a].psi.op(0) * expr::exp_of(-ratio * ts[b].psi)
                                : ts[a].psi - ratio * ts[b].psi;
         out.push_back({value, ts[a].origin + " and " + ts[b].origin});
-      } catch (const std::exception&) {
-      }
+      });
     }
   return out;
 }

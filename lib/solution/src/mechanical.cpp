@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/print.hpp"
@@ -173,11 +174,11 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
 
   if (calls.empty()) {
     if (!kin.conditions.empty()) {
-      kin.status = "incompatible";
+      kin.status = Status::incompatible;
       kin.reason = "M_d does not satisfy the kinetic-energy matching for any J_2 linear in p";
       out.kinetic = kin;
       Solved s;
-      s.status = "incompatible";
+      s.status = Status::incompatible;
       s.reason = kin.reason;
       s.obstruction = kin.conditions[0];
       s.unknown = out.pfaffian.matching.unknown;
@@ -185,19 +186,24 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
       out.solutions.push_back(s);
       return;
     }
-    kin.status = "solved";
+    kin.status = Status::solved;
   } else if (calls.size() > 1) {
-    kin.status = "unsolved";
+    kin.status = Status::unsolved;
     kin.reason = "M_d contains several unknown functions; only one is solved for";
   } else {
     const ex call = *calls.begin();
     const std::string fname = GiNaC::ex_to<GiNaC::function>(call).get_name();
     kin.function = fname;
+    bool stuck = false;  // a reason why not was found
+    auto unsolved = [&](std::string reason) {
+      kin.status = Status::unsolved;
+      kin.reason = std::move(reason);
+      stuck = true;
+    };
     std::vector<symbol> args;
     for (std::size_t i = 0; i < call.nops(); ++i) {
       if (!GiNaC::is_a<symbol>(call.op(i))) {
-        kin.status = "unsolved";
-        kin.reason = "the unknown function's arguments must be coordinates";
+        unsolved("the unknown function's arguments must be coordinates");
       } else {
         args.push_back(GiNaC::ex_to<symbol>(call.op(i)));
       }
@@ -207,11 +213,10 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
     for (std::size_t k = 0; k < args.size(); ++k) d.emplace_back("d" + std::to_string(k));
     std::vector<matching::Pde> pdes;
     for (const auto& c : kin.conditions) {
-      if (!kin.status.empty()) break;
+      if (stuck) break;
       auto cs = to_symbols(c, call, u, d);
       if (!cs) {
-        kin.status = "unsolved";
-        kin.reason = "the kinetic-energy conditions are not first order in " + fname;
+        unsolved("the kinetic-energy conditions are not first order in " + fname);
         break;
       }
       matching::Pde p;
@@ -222,8 +227,7 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
       for (const auto& di : d) {
         ex P = GiNaC::normal(cs->diff(di));
         if (P.has(d[0]) || (d.size() > 1 && P.has(d[1]))) {
-          kin.status = "unsolved";
-          kin.reason = "the kinetic-energy conditions are not linear in the derivatives of " + fname;
+          unsolved("the kinetic-energy conditions are not linear in the derivatives of " + fname);
         }
         p.coefficients.push_back(P);
       }
@@ -231,22 +235,19 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
       for (const auto& q : m0.coordinates)
         if (std::find(args.begin(), args.end(), q) == args.end())
           for (const auto& e : p.coefficients)
-            if (e.has(q) || p.rhs.has(q)) {
-              kin.status = "unsolved";
-              kin.reason = "the conditions depend on " + q.get_name() + ", which " + fname +
-                           " does not take as an argument";
-            }
+            if (e.has(q) || p.rhs.has(q))
+              unsolved("the conditions depend on " + q.get_name() + ", which " + fname +
+                       " does not take as an argument");
       bool all_zero = true;
       for (const auto& e : p.coefficients)
         if (!e.is_zero()) all_zero = false;
       if (all_zero) {
-        kin.status = "unsolved";
-        kin.reason = "a kinetic-energy condition is algebraic in " + fname;
+        unsolved("a kinetic-energy condition is algebraic in " + fname);
       }
       p.origin = "kinetic-energy matching (J_2 eliminated)";
       pdes.push_back(p);
     }
-    if (kin.status.empty() && !pdes.empty()) {
+    if (!stuck && !pdes.empty()) {
       std::vector<const matching::Pde*> ptrs;
       for (const auto& p : pdes) ptrs.push_back(&p);
       std::vector<pfaffian::System> none;
@@ -269,8 +270,7 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
       // Any invariant linear in f gives a family of solutions (checked below by substitution),
       // whether or not all invariants were found.
       if (!family) {
-        kin.status = "unsolved";
-        kin.reason = "no first integral of the kinetic-energy PDE is linear in " + fname;
+        unsolved("no first integral of the kinetic-energy PDE is linear in " + fname);
       } else {
         symbol C("C");
         ex fam = GiNaC::normal((C - family->second) / family->first);
@@ -314,19 +314,18 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
             kin.choice += fmt::format(" for which x* can be made a strict minimum of H_d (not so with C = {})", skipped);
           }
         }
-        kin.status = kin.solution ? "solved" : "unsolved";
+        kin.status = kin.solution ? Status::solved : Status::unsolved;
         if (!kin.solution) kin.reason = "no constant C in the family gives a nonsingular, positive definite M_d";
       }
-    } else if (kin.status.empty()) {
-      kin.status = "unsolved";
-      kin.reason = "no kinetic-energy condition constrains " + fname;
+    } else if (!stuck) {
+      unsolved("no kinetic-energy condition constrains " + fname);
     }
   }
 
-  if (kin.status != "solved") {
+  if (kin.status != Status::solved) {
     out.kinetic = kin;
     Solved s;
-    s.status = "unsolved";
+    s.status = Status::unsolved;
     s.reason = "kinetic-energy matching: " + kin.reason;
     s.unknown = out.pfaffian.matching.unknown;
     s.variables = m0.coordinates;
@@ -342,7 +341,7 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
   kin.J_2 = matching::solve_J2(km, solved);
   kin.verified = kin.J_2 && matching::kinetic_holds(km, solved, *kin.J_2);
   if (!kin.verified) {
-    kin.status = "unsolved";
+    kin.status = Status::unsolved;
     kin.reason = "the kinetic-energy matching did not verify with the solved M_d and J_2";
   }
   out.pfaffian = pfaffian::derive_pfaffian(matching::derive_matching(m1));

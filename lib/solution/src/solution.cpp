@@ -2,9 +2,9 @@
 #include "idapbc/solution/solution.hpp"
 
 #include <chrono>
-#include <string_view>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
 #include "idapbc/integrals/darboux.hpp"
 #include "idapbc/integrals/quadrature.hpp"
 #include "idapbc/integrals/time_functions.hpp"
@@ -47,18 +47,13 @@ std::optional<std::vector<ex>> in_span(const std::vector<Operator>& L, const Ope
     for (std::size_t k = 0; k < L.size(); ++k) e += c[k] * L[k].coefficients[i];
     eqs.append(e == 0);
   }
-  ex sol;
-  try {
-    sol = GiNaC::lsolve(eqs, cs);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (sol.nops() == 0) return std::nullopt;
+  const auto sol = expr::cas_attempt([&] { return GiNaC::lsolve(eqs, cs); });
+  if (!sol || sol->nops() == 0) return std::nullopt;
   std::vector<ex> out;
   for (std::size_t k = 0; k < L.size(); ++k) {
     GiNaC::exmap zero;
     for (const auto& s : c) zero[s] = 0;
-    out.push_back(GiNaC::normal(ex(c[k]).subs(sol).subs(zero)));
+    out.push_back(GiNaC::normal(ex(c[k]).subs(*sol).subs(zero)));
   }
   return out;
 }
@@ -70,15 +65,15 @@ struct Checker {
   std::vector<symbol> x;
   std::vector<ex> linear;
   GiNaC::exmap values;  // the parameters' values, for the methods that depend on a sign
-  std::string evidence = "symbolic";
+  Evidence evidence = Evidence::symbolic;
 
   bool holds(const ex& u, bool homogeneous) {
     for (std::size_t a = 0; a < ops.size(); ++a) {
       ex r = integrals::apply(ops[a], u, x);
       if (!homogeneous) r -= rhs[a] + (linear.empty() ? ex(0) : linear[a] * u);
-      std::string ev = expr::zero_evidence(r);
-      if (ev.empty()) return false;
-      if (ev == "numeric") evidence = "numeric";
+      const auto ev = expr::zero_evidence(r);
+      if (!ev) return false;
+      evidence = weakest(evidence, *ev);
     }
     return true;
   }
@@ -184,11 +179,7 @@ ex tidy_impl(const ex& phi, const std::vector<symbol>& x) {
 // A cosmetic step: when GiNaC gives up inside it (its heuristic gcd throws on some term
 // orders), the invariant stays as found.
 ex tidy(const ex& phi, const std::vector<symbol>& x) {
-  try {
-    return tidy_impl(phi, x);
-  } catch (const std::exception&) {
-    return phi;
-  }
+  return expr::cas_attempt([&] { return tidy_impl(phi, x); }).value_or(phi);
 }
 
 // A denominator that depends only on variables which are invariants themselves (zero
@@ -204,14 +195,13 @@ void drop_invariant_denominators(std::vector<integrals::Invariant>& invs, const 
   }
   if (others.size() == x.size()) return;
   for (auto& inv : invs) {
-    try {
+    // A cosmetic step: when GiNaC gives up, the invariant stays as it is.
+    expr::cas_attempt([&] {
       const ex nd = GiNaC::normal(inv.value).numer_denom();
       if (expr::depends_on(nd.op(1), x) && !expr::depends_on(nd.op(1), others) &&
           expr::depends_on(nd.op(0), others))
         inv.value = tidy(nd.op(0), x);
-    } catch (const std::exception&) {
-      // A cosmetic step: the invariant stays as it is.
-    }
+    });
   }
 }
 
@@ -271,23 +261,15 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
   if (homogeneous) return std::make_pair(ex(0), std::string("homogeneous equations"));
   using Found = std::optional<std::pair<ex, std::string>>;
   // A method that GiNaC gives up inside (it throws on some inputs, such as a heuristic gcd
-  // on a term order that depends on the run) has found nothing; the next one is tried.
-  auto attempt = [](auto&& method) -> Found {
-    try {
-      return method();
-    } catch (const Timeout&) {
-      throw;
-    } catch (const std::exception&) {
-      return std::nullopt;
-    }
-  };
+  // on a term order that depends on the run) has found nothing; the next one is tried
+  // (expr::cas_attempt).
   // Undetermined coefficients at degrees 1..max_degree, each degree in the given angle modes
   // (sin/cos only, or polynomial terms too), with extra atoms and reciprocals; checked.
   auto ansatz = [&](int max_degree, std::initializer_list<bool> modes, const std::vector<ex>& atoms,
                     const std::vector<ex>& recips, const std::string& label) -> Found {
     for (int deg = 1; deg <= max_degree; ++deg) {
       deadline.check();
-      auto u = attempt([&]() -> Found {
+      auto u = expr::cas_attempt([&]() -> Found {
         for (bool angles_polynomial : modes) {
           auto v = integrals::ansatz_particular(chk.ops, chk.rhs, chk.x, deg, deadline, angles_polynomial,
                                                 atoms, recips);
@@ -299,11 +281,11 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
     }
     return std::nullopt;
   };
-  if (auto d = attempt([&] { return direct_particular(chk); })) return d;
+  if (auto d = expr::cas_attempt([&] { return direct_particular(chk); })) return d;
   // Angles through sin/cos only first (a smaller basis), then with polynomial terms too.
   for (bool angles_polynomial : {false, true})
     if (auto u = ansatz(4, {angles_polynomial}, {}, {}, "undetermined coefficients, ")) return u;
-  if (auto d = attempt([&] { return reduced_particular(chk, inv); })) return d;
+  if (auto d = expr::cas_attempt([&] { return reduced_particular(chk, inv); })) return d;
   // Rational solutions: the reciprocals of the right sides' denominators' factors as
   // generators too (u = 2 x1 + 2 x1/x3).
   const auto recips = integrals::denominator_factors(chk.ops, chk.rhs, chk.x);
@@ -314,7 +296,7 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
       return u;
   // R an invariant and tau a time function (X tau = 1): u = R tau.
   if (chk.ops.size() == 1)
-    if (auto d = attempt([&]() -> Found {
+    if (auto d = expr::cas_attempt([&]() -> Found {
           const auto& op = chk.ops[0];
           if (!expr::vanishes(integrals::apply(op, chk.rhs[0], chk.x))) return std::nullopt;
           for (const auto& t : integrals::time_functions(op, chk.x, deadline, chk.values)) {
@@ -327,7 +309,7 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
         }))
       return d;
   // A sum of logarithms of Darboux polynomials (X_a F = lambda_a F): sum c_k lambda_{k,a} = f_a.
-  if (auto d = attempt([&]() -> Found {
+  if (auto d = expr::cas_attempt([&]() -> Found {
         auto u = integrals::darboux_particular(integrals::darboux_polynomials(chk.ops, chk.x, deadline),
                                                chk.rhs, chk.x);
         if (u && chk.holds(*u, false))
@@ -339,12 +321,9 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
   // log(L0 + L1 q) for a 1/(L0 + L1 q)), and the angles and radii of rotations, at low degree.
   const auto logs = integrals::log_atoms(chk.ops, chk.rhs, chk.x);
   std::vector<ex> with_angles = logs;
-  try {
+  expr::cas_attempt([&] {
     for (const auto& a : integrals::time_atoms(chk.ops, chk.x, deadline, chk.values)) with_angles.push_back(a);
-  } catch (const Timeout&) {
-    throw;
-  } catch (const std::exception&) {
-  }
+  });
   for (int pass = 0; pass < 2; ++pass) {
     const auto& atoms = pass == 0 ? logs : with_angles;
     if (atoms.empty() || (pass == 1 && with_angles.size() == logs.size())) continue;
@@ -366,7 +345,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
   std::vector<symbol> x = first.variables;
   for (const auto* p : pdes) {
     if (has_unknown_functions(*p)) {
-      s.status = "unsolved";
+      s.status = Status::unsolved;
       s.reason = "the coefficients contain unknown functions; solve for them first "
                  "(kinetic-energy matching)";
       s.variables = x;
@@ -411,10 +390,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
             s.implicit = false;
             s.multiplier = mu;
             s.particular = expr::exp_to_power(expr::merge_exp(GiNaC::normal(mu * v->first)));
-            try {
-              s.particular = GiNaC::normal(*s.particular);
-            } catch (const std::exception&) {
-            }
+            if (auto n = expr::cas_attempt([&] { return GiNaC::normal(*s.particular); })) s.particular = *n;
             s.particular_method = "linear in " + s.unknown.get_name() + ": integrating factor " +
                                   expr::print(mu) + ", then " + v->second;
             chk = Checker{P, Bv, x, A, values};
@@ -446,7 +422,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
   // Rows 0 = f.
   for (std::size_t a = 0; a < chk.ops.size(); ++a)
     if (is_zero_field(chk.ops[a]) && !expr::vanishes(chk.rhs[a])) {
-      s.status = "incompatible";
+      s.status = Status::incompatible;
       s.obstruction = GiNaC::normal(chk.rhs[a]);
       s.reason = "a matching equation reduces to 0 = obstruction";
       return s;
@@ -463,7 +439,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
                         : GiNaC::normal(integrals::apply(L[i], f[j], x) - integrals::apply(L[j], f[i], x));
       if (is_zero_field(B)) {
         if (!expr::vanishes(g)) {
-          s.status = "incompatible";
+          s.status = Status::incompatible;
           s.obstruction = g;
           s.reason = "the operators commute but X_i f_j - X_j f_i is not 0";
           return s;
@@ -476,7 +452,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
         for (std::size_t k = 0; k < L.size(); ++k) obs -= (*c)[k] * f[k];
         obs = GiNaC::normal(obs);
         if (!expr::vanishes(obs)) {
-          s.status = "incompatible";
+          s.status = Status::incompatible;
           s.obstruction = obs;
           s.reason = "[X_i, X_j] = sum c_k X_k but X_i f_j - X_j f_i - sum c_k f_k is not 0";
           return s;
@@ -527,7 +503,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
     bool has_u = false;
     for (const auto& inv : s.invariants) has_u = has_u || inv.value.has(s.unknown);
     if (!has_u) {
-      s.status = "incompatible";
+      s.status = Status::incompatible;
       s.reason = s.expected_invariants == 0
                      ? "the Lie closure of the characteristic fields in (x, u) has full rank: no integral surface u(x) exists"
                      : "no first integral involves the unknown: no integral surface u(x) exists";
@@ -551,19 +527,19 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
     }
   }
   if (!all) {
-    s.status = "unsolved";
+    s.status = Status::unsolved;
     s.reason = "verification failed";
     s.invariants.clear();
     s.particular.reset();
   } else if (complete && !s.timed_out) {
-    s.status = "solved";
+    s.status = Status::solved;
   } else if (!s.invariants.empty() || (s.particular && !homogeneous)) {
-    s.status = "partial";
+    s.status = Status::partial;
     s.reason = s.particular || s.implicit ? "not all invariants were found" : "no particular solution was found";
     if (s.invariants.size() < s.expected_invariants && !(s.particular || s.implicit))
       s.reason = "not all invariants and no particular solution were found";
   } else {
-    s.status = "unsolved";
+    s.status = Status::unsolved;
     s.reason = "no first integral or particular solution was found";
   }
   if (s.timed_out) s.reason = "time limit reached; " + s.reason;
@@ -606,20 +582,24 @@ bool Solution::timed_out() const {
   return false;
 }
 
-std::string Solution::status() const {
-  if (kinetic && kinetic->status != "solved") return kinetic->status;
-  if (solutions.empty()) return "solved";
-  for (const char* st : {"incompatible", "unsolved", "partial"})
+Status Solution::status() const {
+  if (kinetic && kinetic->status != Status::solved) return kinetic->status;
+  for (Status st : {Status::incompatible, Status::unsolved, Status::partial})
     for (const auto& s : solutions)
       if (s.status == st) return st;
-  return "solved";
+  return Status::solved;
 }
 
-// GiNaC's polynomial gcd gives up on some inputs and term orders (which depend on the run):
-// "heur_gcd: not an integer polynomial". Outside the methods (which then find nothing), in the
-// closure or the compatibility test, the honest answer is "unsolved", not an internal error.
 namespace {
-bool gave_up(const std::runtime_error& e) { return std::string_view(e.what()).find("gcd") != std::string_view::npos; }
+
+// The reason shown when the computer algebra gave up outside the methods (which then find
+// nothing): in the closure or the compatibility test. GiNaC's polynomial gcd does so on some
+// inputs and term orders ("heur_gcd: not an integer polynomial"); the honest answer is
+// "unsolved", not an internal error.
+std::string gave_up_reason(const std::exception& e) {
+  return std::string("the computer algebra gave up (GiNaC: ") + e.what() + ")";
+}
+
 }  // namespace
 
 Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const SolveOptions& options) {
@@ -628,41 +608,36 @@ Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const Solv
   std::vector<const matching::Pde*> pdes;
   for (const auto& e : p.matching.pdes) pdes.push_back(&e);
   if (p.matching.model.spec.kind == spec::Kind::mechanical && p.matching.model.kinetic_shaping) {
+    auto failed = [&](const std::string& reason, bool timed_out) {
+      out.solutions.clear();
+      Solved s;
+      s.status = Status::unsolved;
+      s.reason = reason;
+      s.timed_out = timed_out;
+      out.solutions.push_back(s);
+    };
     try {
-      solve_mechanical(out, deadline, options.skip_constants);
+      expr::cas_attempt([&] { solve_mechanical(out, deadline, options.skip_constants); },
+                        [&](const std::exception& e) { failed(gave_up_reason(e), false); });
     } catch (const Timeout&) {
-      out.solutions.clear();
-      Solved s;
-      s.status = "unsolved";
-      s.reason = "time limit reached";
-      s.timed_out = true;
-      out.solutions.push_back(s);
-    } catch (const std::runtime_error& e) {
-      if (!gave_up(e)) throw;
-      out.solutions.clear();
-      Solved s;
-      s.status = "unsolved";
-      s.reason = std::string("the computer algebra gave up (GiNaC: ") + e.what() + ")";
-      out.solutions.push_back(s);
+      failed("time limit reached", true);
     }
   } else if (!pdes.empty()) {
     auto failed = [&](const std::string& reason, bool timed_out) {
       Solved s;
       s.unknown = pdes[0]->unknown;
       s.variables = pdes[0]->variables;
-      s.status = "unsolved";
+      s.status = Status::unsolved;
       s.reason = reason;
       s.timed_out = timed_out;
       out.solutions.push_back(s);
     };
     try {
-      out.solutions.push_back(solve_one(pdes, deadline, out.pfaffian.systems,
-                                        p.matching.model.parameter_values));
+      expr::cas_attempt([&] { out.solutions.push_back(solve_one(pdes, deadline, out.pfaffian.systems,
+                                                                p.matching.model.parameter_values)); },
+                        [&](const std::exception& e) { failed(gave_up_reason(e), false); });
     } catch (const Timeout&) {
       failed("time limit reached", true);
-    } catch (const std::runtime_error& e) {
-      if (!gave_up(e)) throw;
-      failed(std::string("the computer algebra gave up (GiNaC: ") + e.what() + ")", false);
     }
   }
   out.milliseconds =

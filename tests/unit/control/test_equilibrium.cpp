@@ -17,7 +17,7 @@ std::string spec(const std::string& H, const std::string& eq, const std::string&
 
 control::Controller controller(const std::string& yaml) {
   auto r = pipeline::run_solve({"t.yaml", yaml}, Deadline(30));
-  EXPECT_EQ(r.solution.status(), "solved");
+  EXPECT_EQ(r.solution.status(), Status::solved);
   EXPECT_TRUE(r.controller.has_value());
   return *r.controller;
 }

@@ -83,3 +83,11 @@ TEST(TexName, PaperSpelling) {
   EXPECT_EQ(expr::tex_name("Md23"), "\\mathit{Md}_{23}");
   EXPECT_EQ(expr::tex_name("k"), "k");
 }
+
+TEST(Algebra, ZeroEvidence) {
+  GiNaC::symbol x("x"), y("y");
+  EXPECT_EQ(expr::zero_evidence((x + y) * (x + y) - x * x - 2 * x * y - y * y), Evidence::symbolic);
+  EXPECT_EQ(expr::zero_evidence(GiNaC::ex(0)), Evidence::symbolic);
+  EXPECT_FALSE(expr::zero_evidence(x - y));
+  EXPECT_FALSE(expr::zero_evidence(GiNaC::sin(x) - x));
+}

@@ -206,13 +206,13 @@ design:
   M_d: [[3, 1], [1, 2]]
 )Y");
   ASSERT_TRUE(s.kinetic);
-  EXPECT_EQ(s.kinetic->status, "solved");
+  EXPECT_EQ(s.kinetic->status, Status::solved);
   EXPECT_TRUE(s.kinetic->verified);
   EXPECT_TRUE(s.kinetic->conditions.empty());
   // PE-PDE: G_perp M_d M^-1 grad V_d = G_perp grad V, one nontrivial equation in 2 variables.
   ASSERT_EQ(s.solutions.size(), 1u);
   EXPECT_EQ(s.solutions[0].invariants.size(), 1u);
-  EXPECT_EQ(s.status(), "solved");
+  EXPECT_EQ(s.status(), Status::solved);
 }
 
 TEST(Kinetic, StateDependentMdCompatibleNeedsNonzeroJ2) {
@@ -264,9 +264,9 @@ design:
 
   auto s = solve(y);
   ASSERT_TRUE(s.kinetic);
-  EXPECT_EQ(s.kinetic->status, "incompatible");
+  EXPECT_EQ(s.kinetic->status, Status::incompatible);
   EXPECT_FALSE(s.kinetic->verified);
-  EXPECT_EQ(s.status(), "incompatible");
+  EXPECT_EQ(s.status(), Status::incompatible);
   ASSERT_FALSE(s.solutions.empty());
   ASSERT_TRUE(s.solutions[0].obstruction);
   EXPECT_FALSE(expr::vanishes(*s.solutions[0].obstruction));
@@ -286,7 +286,7 @@ TEST(Kinetic, PendubotLikeArmSolvedForF) {
 
   ASSERT_TRUE(s.kinetic);
   const auto& kin = *s.kinetic;
-  EXPECT_EQ(kin.status, "solved") << kin.reason;
+  EXPECT_EQ(kin.status, Status::solved) << kin.reason;
   EXPECT_EQ(kin.function, "f");
   ASSERT_TRUE(kin.solution);
   const GiNaC::ex f = *kin.solution;
@@ -322,7 +322,7 @@ TEST(Kinetic, PendubotLikeArmSolvedForF) {
   ASSERT_TRUE(kin.M_d_positive);
   EXPECT_TRUE(*kin.M_d_positive);
   // Then the PE-PDE: lambda rows with f = C/cos q2, one invariant.
-  EXPECT_EQ(s.status(), "solved");
+  EXPECT_EQ(s.status(), Status::solved);
   ASSERT_FALSE(s.solutions.empty());
   EXPECT_EQ(s.solutions.back().invariants.size(), 1u);
   EXPECT_TRUE(s.solutions.back().verified);
@@ -338,16 +338,16 @@ TEST(Kinetic, PendubotLikeArmNoPositiveChoiceInTheList) {
   y.replace(y.find("kappa: 10.0"), 11, "kappa: 1.0");
   auto s = solve(y);
   ASSERT_TRUE(s.kinetic);
-  EXPECT_EQ(s.kinetic->status, "unsolved");
+  EXPECT_EQ(s.kinetic->status, Status::unsolved);
   EXPECT_NE(s.kinetic->reason.find("positive definite"), std::string::npos) << s.kinetic->reason;
   EXPECT_FALSE(s.kinetic->M_d_positive.value_or(false));
-  EXPECT_NE(s.status(), "solved");
+  EXPECT_NE(s.status(), Status::solved);
 }
 
 TEST(Kinetic, PendubotLikeArmEquivalentL2SameAnswer) {
   auto r = run(arm_alternative_l2());
   ASSERT_TRUE(r.s.kinetic);
-  EXPECT_EQ(r.s.kinetic->status, "solved") << r.s.kinetic->reason;
+  EXPECT_EQ(r.s.kinetic->status, Status::solved) << r.s.kinetic->reason;
   ASSERT_TRUE(r.s.kinetic->solution);
   GiNaC::ex q2 = sym_of(r.model(), "q2");
   EXPECT_TRUE(expr::vanishes((*r.s.kinetic->solution * cos(q2)).diff(GiNaC::ex_to<GiNaC::symbol>(q2))));
@@ -359,7 +359,7 @@ TEST(Kinetic, PendubotLikeArmEquivalentL2SameAnswer) {
 TEST(Kinetic, DISABLED_PendubotLikeArmPhysicalParameters) {
   auto r = run(kArmPhysical);
   ASSERT_TRUE(r.s.kinetic);
-  EXPECT_EQ(r.s.kinetic->status, "solved");
+  EXPECT_EQ(r.s.kinetic->status, Status::solved);
   EXPECT_TRUE(r.s.kinetic->verified);
   ASSERT_TRUE(r.s.kinetic->solution);
   GiNaC::ex q2 = sym_of(r.model(), "q2");
@@ -383,7 +383,7 @@ TEST(Kinetic, PointMassUnknownMd23) {
 
   ASSERT_TRUE(s.kinetic);
   const auto& kin = *s.kinetic;
-  EXPECT_EQ(kin.status, "solved") << kin.reason;
+  EXPECT_EQ(kin.status, Status::solved) << kin.reason;
   EXPECT_EQ(kin.function, "h");
   ASSERT_TRUE(kin.solution);
   const GiNaC::ex hsol = *kin.solution;
@@ -439,7 +439,7 @@ TEST(Kinetic, PointMassSecondVariantNoFalseClaim) {
     if (!A.is_zero() && expr::vanishes(v - A * (hh - y * z) - v.subs(hh == y * z))) found = true;
   }
   EXPECT_TRUE(found);
-  if (kin.status == "solved") {
+  if (kin.status == Status::solved) {
     ASSERT_TRUE(kin.solution);
     EXPECT_TRUE(expr::vanishes((*kin.solution - y * z).diff(GiNaC::ex_to<GiNaC::symbol>(y))));
     EXPECT_TRUE(expr::vanishes((*kin.solution - y * z).diff(GiNaC::ex_to<GiNaC::symbol>(z))));
@@ -447,7 +447,7 @@ TEST(Kinetic, PointMassSecondVariantNoFalseClaim) {
   } else {
     EXPECT_FALSE(kin.verified);
     EXPECT_FALSE(kin.solution);
-    EXPECT_NE(s.status(), "solved");
+    EXPECT_NE(s.status(), Status::solved);
   }
 }
 
@@ -463,7 +463,7 @@ design:
   M_d: [["f(q2)", 0], [0, "h(q2)"]]
 )Y");
   ASSERT_TRUE(s.kinetic);
-  EXPECT_EQ(s.kinetic->status, "unsolved");
+  EXPECT_EQ(s.kinetic->status, Status::unsolved);
   EXPECT_FALSE(s.kinetic->verified);
-  EXPECT_NE(s.status(), "solved");
+  EXPECT_NE(s.status(), Status::solved);
 }

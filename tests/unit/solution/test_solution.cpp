@@ -14,7 +14,7 @@ TEST(Solve, LinearTwoVariables) {
   auto s = solve("name: t\npde:\n  variables: [x, y]\n  equations:\n    - coefficients: [x, y]\n      rhs: \"x*y\"\n");
   ASSERT_EQ(s.solutions.size(), 1u);
   const auto& r = s.solutions[0];
-  EXPECT_EQ(r.status, "solved");
+  EXPECT_EQ(r.status, Status::solved);
   EXPECT_TRUE(r.verified);
   ASSERT_EQ(r.invariants.size(), 1u);
   ASSERT_TRUE(r.particular);
@@ -26,7 +26,7 @@ TEST(Solve, IncompatibleCommutingOperators) {
   // u_x = y, u_y = 0: [d/dx, d/dy] = 0 but d/dx(0) - d/dy(y) = -1.
   auto s = solve("name: t\npde:\n  variables: [x, y]\n  equations:\n"
                  "    - coefficients: [1, 0]\n      rhs: y\n    - coefficients: [0, 1]\n      rhs: 0\n");
-  EXPECT_EQ(s.status(), "incompatible");
+  EXPECT_EQ(s.status(), Status::incompatible);
   ASSERT_TRUE(s.solutions[0].obstruction);
   EXPECT_TRUE(expr::vanishes(*s.solutions[0].obstruction + 1) || expr::vanishes(*s.solutions[0].obstruction - 1));
 }
@@ -37,14 +37,14 @@ TEST(Solve, ClosureNotEquationCount) {
                  "    - coefficients: [1, 0, y]\n      rhs: 0\n    - coefficients: [0, 1, 0]\n      rhs: 0\n");
   EXPECT_EQ(s.solutions[0].closure_rank, 3u);
   EXPECT_EQ(s.solutions[0].expected_invariants, 0u);
-  EXPECT_EQ(s.status(), "solved");  // u = const
+  EXPECT_EQ(s.status(), Status::solved);  // u = const
 }
 
 TEST(Solve, QuasiLinearIsImplicit) {
   auto s = solve("name: t\npde:\n  variables: [x, y]\n  equations:\n    - coefficients: [1, u]\n      rhs: 0\n");
   const auto& r = s.solutions[0];
   EXPECT_TRUE(r.implicit);
-  EXPECT_EQ(r.status, "solved");
+  EXPECT_EQ(r.status, Status::solved);
   EXPECT_EQ(r.invariants.size(), 2u);
   EXPECT_NE(solution::general_solution(r).find("= 0"), std::string::npos);
 }
@@ -52,7 +52,7 @@ TEST(Solve, QuasiLinearIsImplicit) {
 TEST(Solve, UnknownFunctionsAreUnsolvedNotGuessed) {
   auto s = solve("name: t\nunknowns: {f: [x]}\npde:\n  variables: [x, y]\n  equations:\n"
                  "    - coefficients: [\"f(x)\", 1]\n      rhs: 0\n");
-  EXPECT_EQ(s.status(), "unsolved");
+  EXPECT_EQ(s.status(), Status::unsolved);
   EXPECT_TRUE(s.solutions[0].invariants.empty());
 }
 
@@ -60,7 +60,7 @@ TEST(Solve, PartialWhenNoElementaryIntegral) {
   // u_x + tan(x) u_y + y u_z = cos(x): the second invariant needs int log(cos x).
   auto s = solve("name: t\npde:\n  variables: [x, y, z]\n  equations:\n"
                  "    - coefficients: [1, \"tan(x)\", y]\n      rhs: \"cos(x)\"\n");
-  EXPECT_EQ(s.status(), "partial");
+  EXPECT_EQ(s.status(), Status::partial);
   EXPECT_TRUE(s.solutions[0].verified);
 }
 
@@ -77,7 +77,7 @@ TEST(Solve, TimeoutIsReported) {
 TEST(Regression, GeneralSolutionSubtractsWholeSum) {
   auto s = solve("name: t\npde:\n  variables: [x, y]\n  equations:\n    - coefficients: [1, 1]\n      rhs: \"-u - x*y\"\n");
   const auto& r = s.solutions[0];
-  ASSERT_EQ(r.status, "solved");
+  ASSERT_EQ(r.status, Status::solved);
   std::string g = solution::general_solution(r);
   // Parse back with Phi replaced by 0: must equal the particular solution.
   auto p = pipeline::run_pdes({"t.yaml", "name: t\npde:\n  variables: [x, y]\n  equations:\n    - coefficients: [1, 1]\n      rhs: \"0\"\n"});

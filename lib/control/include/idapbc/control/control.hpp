@@ -32,7 +32,7 @@ struct Law {
   GiNaC::ex H_d;
   std::vector<GiNaC::ex> u;           // one per input
   bool closed_loop_verified = false;  // closed loop == target, identically
-  std::string verified_by;
+  Evidence verified_by = Evidence::none;
 };
 
 struct Equilibrium {
@@ -48,7 +48,7 @@ struct Equilibrium {
   std::vector<GiNaC::ex> a;           // linear coefficients (automatic choice)
   std::optional<GiNaC::ex> kappa;     // quadratic gain (automatic choice)
   std::optional<bool> grad_zero;      // grad H_d(x*) = 0, symbolically
-  std::string grad_verified_by;
+  Evidence grad_verified_by = Evidence::none;
   std::optional<bool> hessian_positive;  // at the parameter values
   std::vector<double> eigenvalues;    // of the Hessian of H_d at x*, ascending
   std::vector<std::vector<double>> restricted_hessian;  // on the kernel of d xi(x*)

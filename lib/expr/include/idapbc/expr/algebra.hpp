@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "idapbc/core/status.hpp"
+
 namespace idapbc::expr {
 
 // Rational normal form.
@@ -23,10 +25,10 @@ GiNaC::ex simplify(const GiNaC::ex& e);
 bool vanishes(const GiNaC::ex& e);
 inline bool equal(const GiNaC::ex& a, const GiNaC::ex& b) { return vanishes(a - b); }
 
-// How `e` was shown to be identically zero: "symbolic" (normal form after
-// rewriting tan and sin^2), "numeric" (zero at 20 random points in 50-digit
-// arithmetic), or "" when it is not zero.
-std::string zero_evidence(const GiNaC::ex& e);
+// How `e` was shown to be identically zero: symbolic (normal form after
+// rewriting tan and sin^2), numeric (zero at 20 random points in 50-digit
+// arithmetic), or nothing when it is not zero.
+std::optional<Evidence> zero_evidence(const GiNaC::ex& e);
 
 // exp(arg) with exp(a + c log g) = exp(a) g^c for numeric c, so that
 // integrating factors stay algebraic.

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "idapbc/core/deadline.hpp"
+#include "idapbc/core/status.hpp"
 #include "idapbc/expr/print.hpp"
 #include "idapbc/integrals/first_integrals.hpp"
 #include "idapbc/pfaffian/pfaffian.hpp"
@@ -25,8 +26,8 @@
 namespace idapbc::solution {
 
 struct Solved {
-  std::string status;  // solved, partial, incompatible, unsolved
-  std::string reason;  // why not solved, for people
+  Status status = Status::unsolved;  // solved, partial, incompatible, unsolved
+  std::string reason;                // why not solved, for people
   GiNaC::symbol unknown;
   std::vector<GiNaC::symbol> variables;  // of the invariants: x, or (x, u) if implicit
   bool implicit = false;
@@ -38,7 +39,7 @@ struct Solved {
   std::optional<GiNaC::ex> multiplier;  // linear in u: u = multiplier*Phi(...) + particular
   std::optional<GiNaC::ex> obstruction;
   bool verified = false;
-  std::string verified_by;  // symbolic or numeric
+  Evidence verified_by = Evidence::none;  // symbolic or numeric, when verified
   bool timed_out = false;
 };
 
@@ -55,7 +56,7 @@ struct Kinetic {
   std::optional<GiNaC::matrix> M_d, J_2;
   std::optional<bool> M_d_positive;   // at the equilibrium, with the parameter values
   bool verified = false;              // KE matching holds for all p with M_d and J_2
-  std::string status;                 // solved, incompatible, unsolved
+  Status status = Status::unsolved;   // solved, incompatible, unsolved
   std::string reason;
   std::optional<GiNaC::ex> H_d;       // p' M_d^-1 p / 2 + V_d (with Phi)
 };
@@ -67,7 +68,7 @@ struct Solution {
   double milliseconds = 0;
   bool timed_out() const;
   // solved only if every solution is solved and verified.
-  std::string status() const;
+  Status status() const;
 };
 
 struct SolveOptions {

@@ -1,0 +1,21 @@
+// The words for the typed outcomes (idapbc/core/status.hpp), the one place
+// where they become text: the JSON, text, LaTeX and code emitters and the
+// batch summary all print these strings (SPEC.md: "status", "verified_by").
+#pragma once
+
+#include <string_view>
+
+#include "idapbc/core/status.hpp"
+
+namespace idapbc::emit {
+
+// "derived", "solved", "partial", "incompatible", "unsolved".
+std::string_view name(Status s);
+
+// "none", "symbolic", "numeric", "numeric at the parameter values".
+std::string_view name(Evidence e);
+
+// "none", "kinetic", "solve", "controller", "simulate".
+std::string_view name(Stage s);
+
+}  // namespace idapbc::emit
