@@ -18,6 +18,7 @@
 
 #include "batch.hpp"
 #include "idapbc/emit/code.hpp"
+#include "idapbc/emit/names.hpp"
 #include "idapbc/pipeline/pipeline.hpp"
 
 namespace {
@@ -152,7 +153,7 @@ int run_solve(const Options& o) {
   if (o.format == "c" || o.format == "python" || o.format == "matlab") {
     const auto& c = result.controller;
     if (!c || !c->chosen) {
-      std::string why = !c ? "the matching PDEs have no complete solution (status " + sol.status() + ")"
+      std::string why = !c ? "the matching PDEs have no complete solution (status " + std::string(idapbc::emit::name(sol.status())) + ")"
                            : c->equilibrium.reason.empty() ? c->reason : c->equilibrium.reason;
       std::cerr << o.spec << ": error[no_controller]: no controller to emit: " << why << "\n";
       return code(ExitCode::not_solved);
@@ -171,7 +172,7 @@ int run_solve(const Options& o) {
   if (rc != 0) return rc;
   if (result.limit != idapbc::Stage::none) {
     std::cerr << o.spec << ": error[timeout]: the time limit of " << o.timeout << " s was reached in the "
-              << idapbc::emit::stage_name(result.limit) << " stage; what was found before it is reported\n";
+              << idapbc::emit::name(result.limit) << " stage; what was found before it is reported\n";
     return code(ExitCode::timeout);
   }
   return result.complete(o.emit == "controller") ? code(ExitCode::ok) : code(ExitCode::not_solved);
@@ -186,12 +187,12 @@ int run_simulate(const Options& o) {
   for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
   if (result.limit != idapbc::Stage::none) {
     std::cerr << o.spec << ": error[timeout]: the time limit of " << o.timeout << " s was reached in the "
-              << idapbc::emit::stage_name(result.limit) << " stage, before the simulation\n";
+              << idapbc::emit::name(result.limit) << " stage, before the simulation\n";
     return code(ExitCode::timeout);
   }
   const auto& c = result.controller;
   if (!c || !c->chosen) {
-    std::string why = !c ? "the matching PDEs have no complete solution (status " + sol.status() + ")"
+    std::string why = !c ? "the matching PDEs have no complete solution (status " + std::string(idapbc::emit::name(sol.status())) + ")"
                          : c->equilibrium.reason.empty() ? c->reason : c->equilibrium.reason;
     std::cerr << o.spec << ": error[no_controller]: nothing to simulate: " << why << "\n";
     return code(ExitCode::not_solved);

@@ -34,7 +34,7 @@ Solved finished(solution::Solution s, std::optional<control::Controller> c) {
 }  // namespace
 
 bool Solved::complete(bool controller_stage) const {
-  if (limit != Stage::none || solution.status() != "solved") return false;
+  if (limit != Stage::none || solution.status() != Status::solved) return false;
   if (!controller_stage || solution.pfaffian.matching.model.equilibrium.empty()) return true;
   return controller && controller->chosen.has_value();
 }

@@ -33,7 +33,7 @@ struct Law {
   GiNaC::ex H_d;
   std::vector<GiNaC::ex> u;           // one per input
   bool closed_loop_verified = false;  // closed loop == target, identically
-  std::string verified_by;
+  Evidence verified_by = Evidence::none;
 };
 
 struct Equilibrium {
@@ -49,7 +49,7 @@ struct Equilibrium {
   std::vector<GiNaC::ex> a;           // linear coefficients (automatic choice)
   std::optional<GiNaC::ex> kappa;     // quadratic gain (automatic choice)
   std::optional<bool> grad_zero;      // grad H_d(x*) = 0, symbolically
-  std::string grad_verified_by;
+  Evidence grad_verified_by = Evidence::none;
   std::optional<bool> hessian_positive;  // proved at the parameter values (definite.hpp)
   bool hessian_exact = false;         // proved in rational arithmetic (else 60 digits, margin)
   std::vector<double> eigenvalues;    // of the Hessian of H_d at x*, ascending (for people)

@@ -41,8 +41,6 @@ std::string simulation_text(const simulate::Simulation& s);
 std::string solution_text(const solution::Solution& s,
                           const std::optional<control::Controller>& c = std::nullopt,
                           Stage limit = Stage::none);
-// "the kinetic-energy matching", "the solution", ... for messages.
-std::string stage_name(Stage stage);
 // Invariants, particular and general solution; with a controller also Phi,
 // H_d and u (the chosen law, else the general one with Phi free).
 std::string solution_latex(const solution::Solution& s, bool standalone,
