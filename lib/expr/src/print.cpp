@@ -38,20 +38,45 @@ bool natural_less(const std::string& a, const std::string& b) {
   return a.size() - i < b.size() - j;
 }
 
-// The negative sign of a term, if any, and the term without it.
+bool add_leads_with_minus(const GiNaC::ex& e);  // below: the canonical order of its terms
+
+// A sum factor is printed with its canonical sign (x - y, never -x + y: the printed form must
+// not follow GiNaC's term order, which decides which of the two it keeps); flips(f) says
+// whether that changes the sign of the factor f: a sum that leads with a minus, or such a sum
+// to an odd integer power.
+bool flips(const GiNaC::ex& f) {
+  if (GiNaC::is_a<GiNaC::add>(f)) return add_leads_with_minus(f);
+  if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::add>(f.op(0)) && GiNaC::is_a<GiNaC::numeric>(f.op(1))) {
+    const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(f.op(1));
+    return n.is_integer() && n.is_odd() && add_leads_with_minus(f.op(0));
+  }
+  return false;
+}
+
+// The negative sign of a term, if any, and what is printed after it: for a number its absolute
+// value; for a product or a power the expression itself (product() and power() print the
+// absolute value of the coefficient and every sum factor with its canonical sign).
 std::pair<bool, GiNaC::ex> split_sign(const GiNaC::ex& e) {
   if (GiNaC::is_a<GiNaC::numeric>(e)) {
     const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
     if (n.is_real() && n.is_negative()) return {true, -e};
+    return {false, e};
   }
   if (GiNaC::is_a<GiNaC::mul>(e)) {
-    const GiNaC::ex last = e.op(e.nops() - 1);
-    if (GiNaC::is_a<GiNaC::numeric>(last)) {
-      const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(last);
-      if (n.is_real() && n.is_negative()) return {true, -e};
+    bool neg = false;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const GiNaC::ex& f = e.op(i);
+      if (GiNaC::is_a<GiNaC::numeric>(f)) {
+        const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(f);
+        if (n.is_real() && n.is_negative()) neg = !neg;
+      } else if (flips(f)) {
+        neg = !neg;
+      }
     }
+    return {neg, e};
   }
-  return {false, e};
+  if (GiNaC::is_a<GiNaC::power>(e)) return {flips(e), e};
+  return {false, e};  // a sum prints the signs of its terms itself
 }
 
 int degree(const GiNaC::ex& e) {
@@ -190,10 +215,15 @@ class Printer {
   }
 
   std::string power(const GiNaC::ex& e, int context) {
-    const GiNaC::ex& b = e.op(0);
     const GiNaC::ex& x = e.op(1);
+    // An integer power of a sum: the sum with its canonical sign ((-a)^n = (-1)^n a^n, the
+    // sign of odd n accounted for by split_sign).
+    const bool integer_exp = GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer();
+    const GiNaC::ex b = integer_exp && GiNaC::is_a<GiNaC::add>(e.op(0)) && add_leads_with_minus(e.op(0))
+                            ? GiNaC::ex(-e.op(0))
+                            : e.op(0);
     if (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_negative())
-      return product(e, context);  // 1/b^-x
+      return product(e, context);  // 1/b^-x (product() puts the sum's sign right)
     if (x == GiNaC::numeric(1, 2))
       return latex_ ? "\\sqrt{" + str(b) + "}" : (style_ == Style::python ? "np.sqrt(" : "sqrt(") + str(b) + ")";
     if (style_ == Style::c) return "pow(" + str(b) + ", " + str(x) + ")";
@@ -225,6 +255,13 @@ class Printer {
   }
 
   // A product (sign already split off), as numerator / denominator.
+  // A factor of a product, without its sign (split_sign accounted for it).
+  std::string factor(const GiNaC::ex& f) {
+    if (GiNaC::is_a<GiNaC::add>(f) && add_leads_with_minus(f)) return body(-f, kMul);
+    if (GiNaC::is_a<GiNaC::power>(f)) return body(f, kMul);
+    return str(f, kMul);
+  }
+
   std::string product(const GiNaC::ex& e, int context) {
     GiNaC::numeric coeff = 1;
     std::vector<GiNaC::ex> num, den;
@@ -245,13 +282,14 @@ class Printer {
     }
     auto join = [&](std::vector<GiNaC::ex>& fs, const GiNaC::numeric& c) {
       std::vector<std::string> parts;
-      for (const auto& f : fs) parts.push_back(str(f, kMul));
+      for (const auto& f : fs) parts.push_back(factor(f));
       std::sort(parts.begin(), parts.end(), natural_less);
       if (c != 1 || parts.empty()) parts.insert(parts.begin(), integer(c));
       std::string s;
       for (const auto& p : parts) s += (s.empty() ? "" : (latex_ ? " " : "*")) + p;
       return std::make_pair(s, parts.size());
     };
+    if (coeff.is_real() && coeff.is_negative()) coeff = -coeff;  // the sign is printed by str()
     GiNaC::numeric p = coeff.is_rational() ? coeff.numer() : coeff;
     GiNaC::numeric q = coeff.is_rational() ? coeff.denom() : GiNaC::numeric(1);
     auto [top, ntop] = join(num, p);
@@ -284,16 +322,18 @@ class Printer {
   bool latex_;
 };
 
+bool add_leads_with_minus(const GiNaC::ex& e) {
+  Printer p(Style::input);
+  auto ts = p.terms(e);
+  return !ts.empty() && ts.front().first;
+}
+
 }  // namespace
 
 std::string print(const GiNaC::ex& e, Style style) { return Printer(style).str(e); }
 
 bool leading_minus(const GiNaC::ex& e) {
-  if (GiNaC::is_a<GiNaC::add>(e)) {
-    Printer p(Style::input);
-    auto ts = p.terms(e);
-    return !ts.empty() && ts.front().first;
-  }
+  if (GiNaC::is_a<GiNaC::add>(e)) return add_leads_with_minus(e);
   return split_sign(e).first;
 }
 

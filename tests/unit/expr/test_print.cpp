@@ -42,3 +42,35 @@ TEST_F(Print, Latex) {
   EXPECT_EQ(expr::print(p("sqrt(x)"), expr::Style::latex), "\\sqrt{x}");
   EXPECT_EQ(expr::print(p("exp(x)"), expr::Style::latex), "e^{x}");
 }
+
+// Issue 12: the sign GiNaC keeps inside a sum factor follows its term order (x - y or -y + x,
+// so (x - y)*z or -(y - x)*z), which follows the symbols' serials. The printer gives every
+// sum its canonical sign and accounts for it outside, so the printed form is the same
+// whichever symbol was made first; and it still means the same expression.
+TEST(PrintSigns, SumFactorsHaveTheirCanonicalSign) {
+  for (int order = 0; order < 2; ++order) {
+    GiNaC::symbol first(order ? "b" : "a"), second(order ? "a" : "b");
+    const GiNaC::symbol& a = order ? second : first;
+    const GiNaC::symbol& b = order ? first : second;
+    GiNaC::symbol x("x");
+    EXPECT_EQ(expr::print((b - a) * x), "-(a - b)*x");
+    EXPECT_EQ(expr::print(GiNaC::pow(b - a, 2) * x), "(a - b)^2*x");
+    EXPECT_EQ(expr::print(GiNaC::pow(b - a, 3)), "-(a - b)^3");
+    EXPECT_EQ(expr::print(x / (b - a)), "-x/(a - b)");
+    EXPECT_EQ(expr::print(x * GiNaC::log(x) * (b - a) + 1), "-(a - b)*log(x)*x + 1");
+    EXPECT_EQ(expr::print((b - a) / (x - a)), "(a - b)/(a - x)");
+    EXPECT_TRUE(expr::leading_minus((b - a) * x));
+    EXPECT_FALSE(expr::leading_minus((a - b) * (a - x)));
+  }
+}
+
+TEST_F(Print, SignedFactorsRoundTrip) {
+  for (const char* s : {"(y - x)*k", "-(y - x)^3", "k/(y - x)^3", "(y - x)^2/(k - x)", "2*(y - x)*(k - y)",
+                        "(y - x)*log(k) + 1", "-(y - x)*(k - x)*(k - y)"}) {
+    GiNaC::ex e = p(s);
+    for (auto style : {expr::Style::input}) {
+      std::string out = expr::print(e, style);
+      EXPECT_EQUIV(p(out), e) << s << " printed as " << out;
+    }
+  }
+}
