@@ -224,11 +224,53 @@ std::optional<Controller> build(const solution::Solution& sol, const Deadline& d
   return c;
 }
 
+std::string values_text(const std::vector<int>& vs) {
+  std::string t;
+  for (int v : vs) t += (t.empty() ? "" : ", ") + std::to_string(v);
+  return t;
+}
+
+// M_d's free family constant C: the admissible values in their order, each on an instance of
+// the solution; the first for which x* is assigned, else the first that gives a controller.
+std::optional<Controller> choose_constant(const solution::Solution& s, const Deadline& deadline) {
+  const std::string C = s.kinetic->constant->get_name();
+  const std::string all = values_text(s.kinetic->candidates);
+  const bool with_equilibrium = !s.pfaffian.matching.model.equilibrium.empty();
+  std::optional<Controller> first;
+  std::vector<int> tried;  // values with a controller but x* not assigned
+  for (int value : s.kinetic->candidates) {
+    deadline.check();
+    auto instance = solution::instantiate(s, value);
+    if (!instance) continue;  // degenerate at this value
+    auto c = build(*instance, deadline);
+    if (!c) continue;
+    c->solution = std::move(instance);
+    std::string& choice = c->solution->kinetic->choice;
+    if (!with_equilibrium) {
+      choice = fmt::format("{} = {}: the first admissible constant ({}); no equilibrium given", C, value, all);
+      return c;
+    }
+    if (c->chosen) {
+      choice = fmt::format("{} = {}: the first admissible constant ({}) for which x* is a strict minimum of H_d{}",
+                           C, value, all, tried.empty() ? "" : " (not so with " + C + " = " + values_text(tried) + ")");
+      return c;
+    }
+    tried.push_back(value);
+    if (!first) first = std::move(c);
+  }
+  if (first)
+    first->solution->kinetic->choice =
+        fmt::format("{} = {}: the first admissible constant ({}); x* is a strict minimum of H_d with none of {}", C,
+                    tried.front(), all, values_text(tried));
+  return first;
+}
+
 }  // namespace
 
 std::optional<Controller> build_controller(const solution::Solution& s, const Deadline& deadline) {
   try {
     if (s.pfaffian.matching.model.spec.kind == spec::Kind::pde) return std::nullopt;
+    if (s.kinetic && s.kinetic->constant) return choose_constant(s, deadline);
     return build(s, deadline);
   } catch (const UserError&) {
     throw;

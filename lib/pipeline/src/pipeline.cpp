@@ -26,7 +26,13 @@ Stage limit_of(const solution::Solution& s, const std::optional<control::Control
   return c && c->timed_out ? Stage::controller : Stage::none;
 }
 
+// The result: with M_d's family constant chosen by the controller, the solution at that
+// constant (the controller's instance), else the solution as solved.
 Solved finished(solution::Solution s, std::optional<control::Controller> c) {
+  if (c && c->solution) {
+    s = std::move(*c->solution);
+    c->solution.reset();
+  }
   Stage limit = limit_of(s, c);
   return {std::move(s), std::move(c), limit};
 }
@@ -52,18 +58,6 @@ Solved run_solve(const spec::SourceText& source, const Deadline& deadline, bool 
   // 6. H_d and the feedback law with Phi symbolic; the closed loop checked.
   if (!controller) return finished(std::move(s), std::nullopt);
   auto c = control::build_controller(s, deadline_of({Stage::controller}));
-  // 7. A family of M_d (one free constant): when x* cannot be made a strict minimum with the
-  //    first admissible constant, the next ones are tried; the first that works is kept.
-  auto unassigned = [](const solution::Solution& s, const std::optional<control::Controller>& c) {
-    return s.kinetic && s.kinetic->solution && c && !c->chosen && c->equilibrium.given;
-  };
-  for (std::size_t skip = 1; unassigned(s, c) && s.kinetic->more_choices && skip < 8; ++skip) {
-    solution::Solution next = solution::solve(p, deadline, {skip});
-    if (!next.kinetic || !next.kinetic->solution) break;
-    auto cn = control::build_controller(next, deadline);
-    if (cn && cn->chosen) return finished(std::move(next), std::move(cn));
-    if (!next.kinetic->more_choices) break;
-  }
   return finished(std::move(s), std::move(c));
 }
 

@@ -30,7 +30,16 @@ void collect_calls(const ex& e, GiNaC::exset& calls) {
     if (!GiNaC::is_a<GiNaC::fderivative>(c)) calls.insert(c);
 }
 
-std::optional<bool> positive_definite(const GiNaC::matrix& M, const model::Model& m) {
+}  // namespace
+
+GiNaC::matrix subs_matrix(const GiNaC::matrix& M, const GiNaC::exmap& s) {
+  GiNaC::matrix r(M.rows(), M.cols());
+  for (unsigned i = 0; i < M.rows(); ++i)
+    for (unsigned j = 0; j < M.cols(); ++j) r(i, j) = GiNaC::normal(M(i, j).subs(s));
+  return r;
+}
+
+std::optional<bool> md_positive(const GiNaC::matrix& M, const model::Model& m) {
   if (m.equilibrium.empty()) return std::nullopt;
   GiNaC::exmap point = m.parameter_values;
   for (const auto& [s, v] : m.equilibrium) point[s] = v.subs(m.parameter_values);
@@ -44,12 +53,23 @@ std::optional<bool> positive_definite(const GiNaC::matrix& M, const model::Model
   return model::min_eigenvalue(a) > 1e-12;
 }
 
-GiNaC::matrix subs_matrix(const GiNaC::matrix& M, const GiNaC::exmap& s) {
-  GiNaC::matrix r(M.rows(), M.cols());
-  for (unsigned i = 0; i < M.rows(); ++i)
-    for (unsigned j = 0; j < M.cols(); ++j) r(i, j) = GiNaC::normal(M(i, j).subs(s));
-  return r;
+namespace {
+
+// The constants tried for a one-constant family of M_d, in this order.
+constexpr int kFamilyConstants[] = {0, 1, -1, 2, -2, 10, -10};
+
+std::string constants_text(const std::vector<int>& cs) {
+  std::string t;
+  for (int c : cs) t += (t.empty() ? "" : ", ") + std::to_string(c);
+  return t;
 }
+
+std::string first_choice(const std::string& C, int value, bool with_equilibrium) {
+  return fmt::format("{} = {}: {}", C, value,
+                     with_equilibrium ? "the smallest |C| in {0, 1, -1, 2, -2, 10, -10} with M_d positive definite at the equilibrium"
+                                      : "M_d nonsingular (no equilibrium given: positive definiteness not checked)");
+}
+
 
 // Replaces f(args) -> u and D[k](f)(args) -> d_k; nullopt if not first order.
 // True if the polynomial P is at most linear in the symbols `d`, jointly.
@@ -158,7 +178,7 @@ std::optional<ex> to_symbols(const ex& c, const ex& call, const symbol& u, const
 
 }  // namespace
 
-void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip) {
+void solve_mechanical(Solution& out, const Deadline& deadline) {
   const model::Model& m0 = out.pfaffian.matching.model;
   Kinetic kin;
   matching::Kinetic km = matching::kinetic_matching(m0);
@@ -171,6 +191,8 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
   for (unsigned i = 0; i < m0.M_d.rows(); ++i)
     for (unsigned j = 0; j < m0.M_d.cols(); ++j) collect_calls(m0.M_d(i, j), calls);
   GiNaC::exmap solved;  // f(args) -> expression, D[k](f)(args) -> derivative
+  std::optional<GiNaC::exmap> first_constant;  // the family at its first admissible constant
+  ex first_value;
 
   if (calls.empty()) {
     if (!kin.conditions.empty()) {
@@ -282,47 +304,58 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
         const symbol C = out.pfaffian.matching.model.spec.symbols.internal_symbol("C");  // C_1 if C is taken
         ex fam = GiNaC::normal((C - family->second) / family->first);
         kin.family = fname + " = " + expr::print(fam) + " (" + C.get_name() + " constant)";
-        for (int cv : {0, 1, -1, 2, -2, 10, -10}) {
-          ex uc = GiNaC::normal(fam.subs(C == cv));
-          if (uc.is_zero()) continue;
+        // f and its derivatives replaced by `value` (in the KE conditions and M_d).
+        auto substitution = [&](const ex& value) {
           GiNaC::exmap sub;
-          sub[call] = uc;
+          sub[call] = value;
           for (std::size_t k = 0; k < args.size(); ++k) {
             GiNaC::paramset ps{static_cast<unsigned>(k)};
             sub[GiNaC::fderivative(GiNaC::ex_to<GiNaC::function>(call).get_serial(), ps,
-                                   GiNaC::exvector(call.begin(), call.end()))] = uc.diff(args[k]);
+                                   GiNaC::exvector(call.begin(), call.end()))] = value.diff(args[k]);
           }
-          // Substituted back into every kinetic-energy condition.
-          bool ok = true;
-          for (const auto& c : kin.conditions) ok = ok && expr::vanishes(c.subs(sub, GiNaC::subs_options::no_pattern));
-          if (!ok) continue;
+          return sub;
+        };
+        auto conditions_hold = [&](const GiNaC::exmap& sub) {
+          for (const auto& c : kin.conditions)
+            if (!expr::vanishes(c.subs(sub, GiNaC::subs_options::no_pattern))) return false;
+          return true;
+        };
+        // The admissible constants, in a fixed order: the KE conditions hold (checked by
+        // substitution), M_d is nonsingular and, where x* is given, positive definite there.
+        for (int cv : kFamilyConstants) {
+          ex uc = GiNaC::normal(fam.subs(C == cv));
+          if (uc.is_zero()) continue;
+          GiNaC::exmap sub = substitution(uc);
+          if (!conditions_hold(sub)) continue;
           GiNaC::matrix Md = subs_matrix(m0.M_d, sub);
           if (expr::vanishes(Md.determinant())) continue;
-          auto pd = positive_definite(Md, m0);
+          auto pd = md_positive(Md, m0);
           if (pd && !*pd) continue;
-          if (kin.solution) {  // an admissible constant after the chosen one
-            kin.more_choices = true;
-            break;
-          }
-          if (skip > 0) {  // admissible, but passed over on request
-            --skip;
-            kin.passed_over.push_back(cv);
-            continue;
-          }
-          solved = sub;
-          kin.solution = uc;
-          kin.M_d_positive = pd;
-          kin.choice = fmt::format("C = {}: {}", cv,
-                                   pd ? "the smallest |C| in {0, 1, -1, 2, -2, 10, -10} with M_d positive definite at the equilibrium"
-                                      : "M_d nonsingular (no equilibrium given: positive definiteness not checked)");
-          if (!kin.passed_over.empty()) {
-            std::string skipped;
-            for (int c : kin.passed_over) skipped += (skipped.empty() ? "" : ", ") + std::to_string(c);
-            kin.choice += fmt::format(" for which x* can be made a strict minimum of H_d (not so with C = {})", skipped);
+          kin.candidates.push_back(cv);
+        }
+        if (kin.candidates.empty()) {
+          unsolved("no constant C in the family gives a nonsingular, positive definite M_d");
+        } else {
+          kin.status = Status::solved;
+          first_constant = substitution(GiNaC::normal(fam.subs(C == kin.candidates.front())));
+          first_value = GiNaC::normal(fam.subs(C == kin.candidates.front()));
+          // The family itself, C kept symbolic: the potential-energy PDE is solved once for every
+          // admissible constant, and the control stage chooses among them (solution::instantiate).
+          GiNaC::exmap sym = substitution(fam);
+          if (conditions_hold(sym)) {
+            solved = sym;
+            kin.solution = fam;
+            kin.constant = C;
+            kin.choice = fmt::format("{} free: the admissible constants are {} (M_d nonsingular{}); the "
+                                     "control stage chooses one",
+                                     C.get_name(), constants_text(kin.candidates),
+                                     m0.equilibrium.empty() ? "" : " and positive definite at x*");
+          } else {
+            solved = *first_constant;
+            kin.solution = first_value;
+            kin.choice = first_choice(C.get_name(), kin.candidates.front(), !m0.equilibrium.empty());
           }
         }
-        kin.status = kin.solution ? Status::solved : Status::unsolved;
-        if (!kin.solution) kin.reason = "no constant C in the family gives a nonsingular, positive definite M_d";
       }
     } else if (!stuck) {
       unsolved("no kinetic-energy condition constrains " + fname);
@@ -340,22 +373,36 @@ void solve_mechanical(Solution& out, const Deadline& deadline, std::size_t skip)
     return;
   }
   // The model with the solved M_d, and its potential-energy PDE.
-  model::Model m1 = m0;
-  m1.M_d = subs_matrix(m0.M_d, solved);
-  m1.Md_Minv = subs_matrix(m0.Md_Minv, solved);
-  kin.M_d = m1.M_d;
-  if (!kin.M_d_positive) kin.M_d_positive = positive_definite(m1.M_d, m1);
-  kin.J_2 = matching::solve_J2(km, solved);
-  kin.verified = kin.J_2 && matching::kinetic_holds(km, solved, *kin.J_2);
+  auto potential = [&](const GiNaC::exmap& solved_map) {
+    model::Model m1 = m0;
+    m1.M_d = subs_matrix(m0.M_d, solved_map);
+    m1.Md_Minv = subs_matrix(m0.Md_Minv, solved_map);
+    kin.M_d = m1.M_d;
+    kin.M_d_positive = md_positive(m1.M_d, m1);
+    kin.J_2 = matching::solve_J2(km, solved_map);
+    kin.verified = kin.J_2 && matching::kinetic_holds(km, solved_map, *kin.J_2);
+    out.pfaffian = pfaffian::derive_pfaffian(matching::derive_matching(m1));
+    std::vector<const matching::Pde*> ptrs;
+    for (const auto& e : out.pfaffian.matching.pdes) ptrs.push_back(&e);
+    out.solutions.clear();
+    if (!ptrs.empty())
+      out.solutions.push_back(solve_one(ptrs, deadline, out.pfaffian.systems, m1.parameter_values));
+  };
+  potential(solved);
+  // With C symbolic, the matching or the potential-energy PDE may not go through where a
+  // number would: then the first admissible constant, as a number.
+  const bool family_solved = kin.verified && !out.solutions.empty() && out.solutions.back().status == Status::solved;
+  if (kin.constant && !family_solved && first_constant) {
+    kin.choice = first_choice(kin.constant->get_name(), kin.candidates.front(), !m0.equilibrium.empty());
+    kin.constant.reset();
+    kin.candidates.resize(1);
+    kin.solution = first_value;
+    potential(*first_constant);
+  }
   if (!kin.verified) {
     kin.status = Status::unsolved;
     kin.reason = "the kinetic-energy matching did not verify with the solved M_d and J_2";
   }
-  out.pfaffian = pfaffian::derive_pfaffian(matching::derive_matching(m1));
-  std::vector<const matching::Pde*> ptrs;
-  for (const auto& e : out.pfaffian.matching.pdes) ptrs.push_back(&e);
-  if (!ptrs.empty())
-    out.solutions.push_back(solve_one(ptrs, deadline, out.pfaffian.systems, m1.parameter_values));
   out.kinetic = kin;
 }
 

@@ -603,7 +603,7 @@ std::string gave_up_reason(const std::exception& e) {
 
 }  // namespace
 
-Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const SolveOptions& options) {
+Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline) {
   auto t0 = std::chrono::steady_clock::now();
   Solution out{p, {}, std::nullopt, 0};
   std::vector<const matching::Pde*> pdes;
@@ -618,7 +618,7 @@ Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const Solv
       out.solutions.push_back(s);
     };
     try {
-      expr::cas_attempt([&] { solve_mechanical(out, deadline, options.skip_constants); },
+      expr::cas_attempt([&] { solve_mechanical(out, deadline); },
                         [&](const std::exception& e) { failed(gave_up_reason(e), false); });
     } catch (const Timeout&) {
       // out.kinetic is set once the kinetic-energy stage has ended; before that, the limit

@@ -69,12 +69,17 @@ struct Controller {
   std::string reason;                 // when something could not be built
   bool timed_out = false;             // the time limit was reached in this stage
   std::vector<Warning> warnings;      // e.g. an ill-conditioned minimum
+  // When M_d has a free family constant: the solution with the constant this controller
+  // chose (solution::instantiate), which the results report.
+  std::optional<solution::Solution> solution;
   // The law to report: the chosen one if any, else the general one.
   const Law& law() const { return chosen ? *chosen : general; }
 };
 
 // Nullopt when the solution is not complete (nothing to build on). Throws
-// UserError for a bad design.Phi.
+// UserError for a bad design.Phi. A free family constant of M_d is chosen here: its
+// admissible values in turn, each on an instance of the solution (no PDE is solved again),
+// the first for which x* is assigned, else the first.
 std::optional<Controller> build_controller(const solution::Solution& s, const Deadline& deadline);
 
 }  // namespace idapbc::control

@@ -48,11 +48,15 @@ struct Kinetic {
   std::vector<GiNaC::ex> conditions;  // the KE PDEs (each = 0), J_2 eliminated
   std::string function;               // the unknown of M_d solved for, e.g. lambda3
   std::optional<Solved> pde;          // the KE PDE's solution (first integrals in (q, f))
-  std::optional<GiNaC::ex> solution;  // the chosen f(q)
+  std::optional<GiNaC::ex> solution;  // f(q): the family with C free, or with C chosen
   std::string family;                 // f(q) = ... with the free constant C
-  std::string choice;                 // why this C
-  bool more_choices = false;          // another admissible C follows the chosen one
-  std::vector<int> passed_over;       // admissible constants skipped on request
+  std::string choice;                 // why this C (or that C is free)
+  // A one-constant family of M_d: the constant, while it is free (M_d, J_2 and the potential-
+  // energy solution are then symbolic in it, solved once), and its admissible values, in the
+  // order tried (M_d nonsingular and positive definite at x*). The control stage chooses one
+  // (instantiate below).
+  std::optional<GiNaC::symbol> constant;
+  std::vector<int> candidates;
   std::optional<GiNaC::matrix> M_d, J_2;
   std::optional<bool> M_d_positive;   // at the equilibrium, with the parameter values
   bool verified = false;              // KE matching holds for all p with M_d and J_2
@@ -72,14 +76,14 @@ struct Solution {
   Status status() const;
 };
 
-struct SolveOptions {
-  // Mechanical specs whose M_d has a one-constant family: pass over the first
-  // `skip_constants` admissible constants (the pipeline asks for the next one when
-  // the equilibrium cannot be assigned with the first).
-  std::size_t skip_constants = 0;
-};
+Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline);
 
-Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline, const SolveOptions& options = {});
+// The solution with M_d's free family constant set to `value` (kinetic->constant, one of
+// kinetic->candidates): every expression of the family substituted, the PDE solution checked
+// again by substitution (each invariant still annihilated and the invariants still
+// independent, the particular solution still one), M_d(q*) checked again. Nullopt when the
+// instance degenerates. A pure function: `s` is not changed.
+std::optional<Solution> instantiate(const Solution& s, int value);
 
 // The general solution as text: "Phi(phi_1, ...) + particular" or
 // "Phi(phi_1, ...) = 0" (implicit).
