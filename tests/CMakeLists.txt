@@ -77,3 +77,14 @@ add_test(NAME repeat.collect_common_factors_recursion
 # the normal binary: exit 0, 1 or 2 within 5 s, never a crash or a hang.
 add_test(NAME fuzz_regressions COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/fuzz/replay.py --idapbc ${BIN}
                                        --dir ${SRC}/tests/fuzz)
+
+# Issue 12: the same spec and options give the same output on every run. Every spec under
+# specs/ and tests/ (not tests/errors, tests/fuzz) solved 3 times, each in its own process;
+# outputs without "timing" keys and exit codes compared. determinism.self_test shows that a
+# fake binary whose output changes between runs is reported.
+add_test(NAME determinism
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/determinism.py --idapbc ${BIN} --jobs 2
+                 --quiet)
+set_tests_properties(determinism PROPERTIES PROCESSORS 2 TIMEOUT 1500)
+add_test(NAME determinism.self_test
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/determinism.py --self-test)
