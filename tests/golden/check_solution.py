@@ -82,6 +82,8 @@ mpmath.mp.dps = DPS
 TOL = mpmath.mpf(10) ** -30
 RANK_TOL = mpmath.mpf(10) ** -25
 MIN_POINTS = 10
+POINTS_DEFAULT = 12           # --points, also what the self-test's cases are checked with
+SEED_DEFAULT = 20240611       # --seed
 TRANSFORMS = standard_transformations + (convert_xor,)
 FUNCS = {"sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "exp": sp.exp, "log": sp.log,
          "sqrt": sp.sqrt, "asin": sp.asin, "acos": sp.acos, "atan": sp.atan,
@@ -1719,12 +1721,18 @@ SELF_MECH_GOOD = {
                     "hessian_positive": True, "hessian_eigenvalues": [0.5, 1.0, 1.0, 1.0]}}
 
 
+# Every case: (label, spec text, doctored or correct result, None if it must be accepted,
+# else a text of the failure that must reject it: the check the mutant was planted for).
+# One mutant per check of the checker; a blunter mutant caught by the same check as a sharper
+# one is not repeated (a wrong particular x^2 is the 1e-20 one's check, the PCH Hessian
+# eigenvalues the mechanical one's, a mechanical u with its sign flipped the K_v one's).
+
 def controller_cases():
     import copy
     cases = [("controller: correct PCH controller", SELF_PCH_SPEC,
-              copy.deepcopy(SELF_PCH_GOOD), True)]
+              copy.deepcopy(SELF_PCH_GOOD), None)]
 
-    def doctored(base, spec_text, label, edit):
+    def doctored(base, spec_text, label, expect, edit):
         """A copy of base with edit {"a__b": value} applied (d["a"]["b"] = value): rejected."""
         d = copy.deepcopy(base)
         for path, val in edit.items():
@@ -1733,82 +1741,86 @@ def controller_cases():
             for k in keys[:-1]:
                 obj = obj[k]
             obj[keys[-1]] = val
-        cases.append((f"controller: {label}", spec_text, d, False))
+        cases.append((f"controller: {label}", spec_text, d, expect))
 
-    def pch(label, **edit):
-        doctored(SELF_PCH_GOOD, SELF_PCH_SPEC, label, edit)
-    pch("PCH u with its sign flipped", controller__u=["x1 - 2*c"])
-    pch("PCH H_d scaled by 2", H_d="2*(x1^2/2 + x2^2/2 - c*x1 + (x1 - c)^2/2)")
+    def pch(label, expect, **edit):
+        doctored(SELF_PCH_GOOD, SELF_PCH_SPEC, label, expect, edit)
+    pch("PCH u with its sign flipped", "closed loop (J - R) grad H + g u != (J_d - R_d)",
+        controller__u=["x1 - 2*c"])
+    pch("PCH H_d scaled by 2", "H_d - H does not solve the matching PDEs",
+        H_d="2*(x1^2/2 + x2^2/2 - c*x1 + (x1 - c)^2/2)")
     # consistent closed loop and H_d_general, but x* is not a critical point of H_d
-    pch("PCH Phi without the linear term (grad H_d(x*) != 0)",
+    pch("PCH Phi without the linear term (grad H_d(x*) != 0)", "grad H_d(x*) != 0",
         H_d="x1^2/2 + x2^2/2 + (x1 - c)^2/2", controller__u=["c - x1"],
         controller__Phi="(xi1 - c)^2/2", equilibrium__Phi="(xi1 - c)^2/2")
-    pch("PCH hessian_eigenvalues off", equilibrium__hessian_eigenvalues=[1.0, 2.5])
-    pch("PCH H_d_general inconsistent with H_d",
+    pch("PCH H_d_general inconsistent with H_d", "controller.H_d_general with Phi",
         controller__H_d_general="x1^2/2 + x2^2/2 + Phi(x1) + x2^2")
     d = copy.deepcopy(SELF_PCH_GOOD)
     d["equilibrium"] = {"assignable": False, "x": {"x1": "c", "x2": "0"}, "a": ["-c"],
                         "reason": "restricted Hessian negative",
                         "restricted_eigenvalues": [-1.0]}
     cases.append(("controller: 'not assignable' claimed where Phi can assign x*",
-                  SELF_PCH_SPEC, d, False))
+                  SELF_PCH_SPEC, d, "equilibrium.assignable is false, but Phi"))
     cases.append(("controller: correct 'not assignable' (saddle in x2)", SELF_PCH_SADDLE_SPEC,
-                  copy.deepcopy(SELF_PCH_SADDLE), True))
+                  copy.deepcopy(SELF_PCH_SADDLE), None))
     d = copy.deepcopy(SELF_PCH_SADDLE)
     d["equilibrium"]["reason"] = ""
     cases.append(("controller: 'not assignable' without a reason", SELF_PCH_SADDLE_SPEC, d,
-                  False))
+                  "without a `reason`"))
     d = copy.deepcopy(SELF_PCH_SADDLE)
     d["equilibrium"]["restricted_eigenvalues"] = [1.0]
     cases.append(("controller: restricted_eigenvalues of the wrong sign", SELF_PCH_SADDLE_SPEC,
-                  d, False))
+                  d, "restricted_eigenvalues [1.0] have a different inertia"))
 
     cases.append(("controller: correct mechanical controller (K_v = 2)", SELF_MECH_SPEC,
-                  copy.deepcopy(SELF_MECH_GOOD), True))
+                  copy.deepcopy(SELF_MECH_GOOD), None))
 
-    def mech(label, **edit):
-        doctored(SELF_MECH_GOOD, SELF_MECH_SPEC, label, edit)
-    mech("mechanical u with its sign flipped", controller__u=["q2 - c + 2*p2"])
-    mech("mechanical u built with K_v = 1 instead of the spec's 2",
+    def mech(label, expect, **edit):
+        doctored(SELF_MECH_GOOD, SELF_MECH_SPEC, label, expect, edit)
+    closed_p = "closed loop p' = -grad_q H + G u differs"
+    mech("mechanical u built with K_v = 1 instead of the spec's 2", closed_p,
          controller__u=["c - q2 - p2"])
-    mech("mechanical J_2 not the one used by u", J_2=[["0", "p1"], ["-p1", "0"]])
+    mech("mechanical J_2 not the one used by u", closed_p, J_2=[["0", "p1"], ["-p1", "0"]])
     mech("mechanical kinetic energy not p' M_d^-1 p / 2",
+         "H_d != p' M_d^-1 p / 2 + V_d",
          H_d="p1^2/2 + p2^2/2 + q1^2/2 + (q2 - c)^2/2",
          controller__H_d_general="p1^2/2 + p2^2/2 + q1^2/2 + Phi(q2)")
-    mech("mechanical M_d different from the design (M_d = M)", M_d=[["3", "0"], ["0", "1"]])
-    mech("mechanical hessian_eigenvalues off",
+    mech("mechanical M_d different from the design (M_d = M)",
+         "JSON M_d does not match the spec's design", M_d=[["3", "0"], ["0", "1"]])
+    mech("mechanical hessian_eigenvalues off", "hessian_eigenvalues [0.25, 1.0, 1.0, 1.0] differ",
          equilibrium__hessian_eigenvalues=[0.25, 1.0, 1.0, 1.0])
     return cases
 
 
-def self_test(binary):
+def self_test_cases():
     import copy
     cases = []
     good = copy.deepcopy(SELF_GOOD)
-    cases.append(("correct result", SELF_SPEC, good, True))
+    cases.append(("correct result", SELF_SPEC, good, None))
     d = copy.deepcopy(SELF_GOOD)
     d["solutions"][0]["invariants"] = ["y*x^a"]
     d["solutions"][0]["general"] = "Phi(y*x^a) + x^2/2"
-    cases.append(("wrong invariant y*x^a", SELF_SPEC, d, False))
+    cases.append(("wrong invariant y*x^a", SELF_SPEC, d,
+                  "invariant 'y*x^a' is not annihilated by X_0 (json pdes)"))
     d = copy.deepcopy(SELF_GOOD)
     d["solutions"][0]["particular"] = "x^2/2 + 1e-20*x*y"
-    cases.append(("particular off by 1e-20*x*y", SELF_SPEC, d, False))
-    d = copy.deepcopy(SELF_GOOD)
-    d["solutions"][0]["particular"] = "x^2"
-    d["solutions"][0]["general"] = "Phi(y*x^(-a)) + x^2"
-    cases.append(("wrong particular x^2", SELF_SPEC, d, False))
+    cases.append(("particular off by 1e-20*x*y", SELF_SPEC, d,
+                  "particular 'x^2/2 + 1e-20*x*y' fails X_0 u_p = rhs_0 (json pdes)"))
     d = copy.deepcopy(SELF_GOOD)
     d["solutions"][0]["invariants"] = ["y*x^(-a)", "y^2*x^(-2*a) + 1"]
     d["solutions"][0]["general"] = "Phi(y*x^(-a), y^2*x^(-2*a) + 1) + x^2/2"
-    cases.append(("dependent second invariant", SELF_SPEC, d, False))
+    cases.append(("dependent second invariant", SELF_SPEC, d,
+                  "invariants are not functionally independent"))
     d = copy.deepcopy(SELF_GOOD)
     d["pdes"][0]["rhs"] = "x^3"
     d["solutions"][0]["particular"] = "x^3/3"
     d["solutions"][0]["general"] = "Phi(y*x^(-a)) + x^3/3"
-    cases.append(("consistent with a WRONG pde (rhs x^3)", SELF_SPEC, d, False))
+    cases.append(("consistent with a WRONG pde (rhs x^3)", SELF_SPEC, d,
+                  "JSON pdes differ from the independent derivation"))
     d = copy.deepcopy(SELF_GOOD)
     d["solutions"][0]["general"] = "Phi(y*x^(-a)) + x^2"
-    cases.append(("wrong general solution", SELF_SPEC, d, False))
+    cases.append(("wrong general solution", SELF_SPEC, d,
+                  "general solution 'Phi(y*x^(-a)) + x^2' (Phi := concrete) fails pde 0"))
     inc = {"kind": "pde", "name": "selftest_inc", "status": "incompatible",
            "obstruction": "1", "timing_ms": 1.0,
            "pdes": [{"unknown": "u", "variables": ["x", "y"], "coefficients": ["1", "0"],
@@ -1819,48 +1831,82 @@ def self_test(binary):
                           "implicit": False, "invariants": [], "particular": None,
                           "verified": False}]}
     cases.append(("true incompatibility, obstruction -1*...", SELF_INCOMPAT_SPEC,
-                  copy.deepcopy(inc), True))
+                  copy.deepcopy(inc), None))
     d = copy.deepcopy(inc)
     d["obstruction"] = "x - x"
-    cases.append(("obstruction identically zero", SELF_INCOMPAT_SPEC, d, False))
+    cases.append(("obstruction identically zero", SELF_INCOMPAT_SPEC, d,
+                  "obstruction 'x - x' vanishes at all"))
     d = copy.deepcopy(inc)
     d["pdes"][0]["rhs"] = "x"
     d["obstruction"] = "1"
-    cases.append(("claimed incompatible but compatible", SELF_INCOMPAT_SPEC, d, False))
+    cases.append(("claimed incompatible but compatible", SELF_INCOMPAT_SPEC, d,
+                  "claimed incompatible, but the independent closure test finds the system "
+                  "compatible"))
     d = copy.deepcopy(inc)
     d["status"] = "solved"
     d["solutions"][0].update({"status": "solved", "invariants": [], "particular": "x*y",
                               "general": "x*y + C", "verified": True})
-    cases.append(("'solved' an incompatible system", SELF_INCOMPAT_SPEC, d, False))
-    cases += controller_cases()
+    cases.append(("'solved' an incompatible system", SELF_INCOMPAT_SPEC, d,
+                  "status solved but the system is INCOMPATIBLE"))
+    return cases + controller_cases()
+
+
+def self_test(binary):
+    """Each case checked in this process (one SymPy import, not one per case; the same
+    check_result as `--json`); the command line itself is run once accepting and once
+    rejecting, and with the tool on the self-test spec, in parallel with the cases."""
+    import time
+    t0 = time.monotonic()
+    cases = self_test_cases()
     allok = True
     with tempfile.TemporaryDirectory() as tmp:
-        for label, spec_text, result, should_pass in cases:
-            sp_path = os.path.join(tmp, "spec.yaml")
-            with open(sp_path, "w") as fh:
-                fh.write(spec_text)
-            js_path = os.path.join(tmp, "r.json")
-            with open(js_path, "w") as fh:
-                json.dump(result, fh)
-            proc = subprocess.run([sys.executable, os.path.abspath(__file__), "--json",
-                                   js_path, sp_path], capture_output=True, text=True)
-            passed = proc.returncode == 0
-            good_ = passed == should_pass
+        def write(name, text):
+            path = os.path.join(tmp, name)
+            with open(path, "w") as fh:
+                fh.write(text)
+            return path
+        me = [sys.executable, os.path.abspath(__file__)]
+        # the command line: exit 0 for the correct result, 1 for a doctored one
+        cli = []
+        for k, (label, spec_text, result, expect) in enumerate([cases[0], cases[1]]):
+            sp_path = write(f"cli{k}.yaml", spec_text)
+            js_path = write(f"cli{k}.json", json.dumps(result))
+            cli.append((label, expect, subprocess.Popen(
+                me + ["--json", js_path, sp_path], stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT, text=True)))
+        tool = None
+        if binary:
+            tool = subprocess.Popen(me + ["--idapbc", binary, write("tool.yaml", SELF_SPEC)],
+                                    stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        for label, spec_text, result, expect in cases:
+            sp_path = write("spec.yaml", spec_text)
+            rep, _ = check_result(sp_path, result, None, POINTS_DEFAULT, SEED_DEFAULT, False)
+            passed = not rep.fails
+            should_pass = expect is None
+            why = expect is None or any(expect in f for f in rep.fails)
+            good_ = passed == should_pass and why
             allok &= good_
             print(f"[{'ok' if good_ else 'BAD'}] {label}: checker "
                   f"{'accepted' if passed else 'rejected'} "
-                  f"(expected {'accept' if should_pass else 'reject'})")
-            for line in proc.stdout.strip().splitlines()[1:3]:
-                print(f"        {line.strip()}")
-        if binary:
-            sp_path = os.path.join(tmp, "spec.yaml")
-            with open(sp_path, "w") as fh:
-                fh.write(SELF_SPEC)
-            proc = subprocess.run([sys.executable, os.path.abspath(__file__), "--idapbc",
-                                   binary, sp_path], capture_output=True, text=True)
+                  f"(expected {'accept' if should_pass else 'reject'})"
+                  + ("" if why else f" but not by the check {expect!r}"))
+            for line in rep.fails[:2] if (not good_ or not passed) else []:
+                print(f"        {line[:200]}")
+        for label, expect, proc in cli:
+            out, _ = proc.communicate()
+            want = 0 if expect is None else 1
+            good_ = proc.returncode == want
+            allok &= good_
+            print(f"[{'ok' if good_ else 'BAD'}] command line on '{label}': exit "
+                  f"{proc.returncode} (expected {want})")
+            if not good_:
+                print(out[-2000:])
+        if tool:
+            out, err = tool.communicate()
             print(f"[info] the tool itself on the self-test spec: "
-                  f"{proc.stdout.strip().splitlines()[0] if proc.stdout.strip() else proc.stderr}")
-    print("self-test", "PASSED" if allok else "FAILED")
+                  f"{out.strip().splitlines()[0] if out.strip() else err}")
+    print(f"self-test {'PASSED' if allok else 'FAILED'} ({len(cases)} cases, "
+          f"{time.monotonic() - t0:.1f} s)")
     return 0 if allok else 1
 
 
@@ -1869,8 +1915,8 @@ def main():
     ap.add_argument("--idapbc")
     ap.add_argument("--json")
     ap.add_argument("--self-test", action="store_true")
-    ap.add_argument("--points", type=int, default=12)
-    ap.add_argument("--seed", type=int, default=20240611)
+    ap.add_argument("--points", type=int, default=POINTS_DEFAULT)
+    ap.add_argument("--seed", type=int, default=SEED_DEFAULT)
     ap.add_argument("--timeout", type=float, default=300)
     ap.add_argument("-v", "--verbose", action="store_true")
     ap.add_argument("specs", nargs="*")
