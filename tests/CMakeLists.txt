@@ -36,8 +36,11 @@ endforeach()
 add_test(NAME solve.checker_can_fail
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_solution.py --self-test --idapbc ${BIN})
 
+# One mutant per check of each checker, each rejected by the check it was planted for; the
+# shipped specs derived once each, on two worker processes.
 add_test(NAME golden.checker_can_fail
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/test_check_pdes.py)
+set_tests_properties(golden.checker_can_fail PROPERTIES PROCESSORS 2)
 add_test(NAME golden.paper_errata
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/crosscheck_paper.py)
 
@@ -85,6 +88,6 @@ add_test(NAME fuzz_regressions COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/fuzz/replay
 add_test(NAME determinism
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/determinism.py --idapbc ${BIN} --jobs 2
                  --quiet)
-set_tests_properties(determinism PROPERTIES PROCESSORS 2 TIMEOUT 1500)
+set_tests_properties(determinism PROPERTIES PROCESSORS 2 TIMEOUT 900)
 add_test(NAME determinism.self_test
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/determinism.py --self-test)
