@@ -18,7 +18,9 @@ Usage:
                                       reported; one whose only change is timing must not)
 PATHs (files or directories) replace the default specs/ and tests/.  The environment variable
 IDAPBC_DETERMINISM_PATHS (colon-separated, relative to the repository root) does the same;
-scripts/sanitize sets it to specs so that the ASan build solves only the shipped specs.
+scripts/sanitize sets it to `specs` (the shipped specs and specs/pde: all three kinds): under
+ASan + UBSan (Debug) the 159 specs x 3 runs take about 5 min instead of 15-30 s.
+A run that exits 86 (scripts/sanitize's sanitizer exit code) fails the spec.
 
 Exit status: 0 all deterministic, 1 some spec differs (or the self-test failed), 2 usage.
 """
@@ -43,6 +45,9 @@ KINDS = ("states", "mechanical", "pde")
 KILLED = "killed"      # exit "code" of a run that outlived the hard timeout
 # a run still alive this long after its --timeout is killed (the self-test shortens it)
 KILL_GRACE = float(os.environ.get("IDAPBC_DETERMINISM_KILL_GRACE", "30"))
+# scripts/sanitize's ASan/UBSan exit code: a report fails the test that triggered it (and the
+# process died without flushing its output, so there is nothing to compare)
+SANITIZER_EXIT = 86
 
 
 # --------------------------------------------------------------------------- specs
@@ -145,10 +150,14 @@ def run_once(binary, spec, timeout):
 
 
 def check_spec(binary, spec, runs, timeout):
-    """Returns (spec, verdict, message, seconds): verdict 'ok', 'differs' or 'timeouts'."""
+    """Returns (spec, verdict, message, seconds): verdict 'ok', 'differs', 'timeouts' or
+    'sanitizer'."""
     res = [run_once(binary, spec, timeout) for _ in range(runs)]
     secs = sum(r["seconds"] for r in res)
     rcs = [r["rc"] for r in res]
+    if SANITIZER_EXIT in rcs:
+        return spec, "sanitizer", (f"exit codes {rcs}: a sanitizer report (exit "
+                                 f"{SANITIZER_EXIT}); outputs not compared"), secs
     timed_out = [rc in (3, KILLED) for rc in rcs]
     if any(timed_out) and not all(timed_out):
         return spec, "timeouts", (f"exit codes {rcs}: only some runs reached the {timeout:g} s "
@@ -183,19 +192,23 @@ def check_all(binary, specs, runs, jobs, timeout, strict_timeouts, quiet=False):
     results.sort(key=lambda r: r[0])
     differs = [r for r in results if r[1] == "differs"]
     partial = [r for r in results if r[1] == "timeouts"]
+    sanitizer = [r for r in results if r[1] == "sanitizer"]
     for spec, verdict, msg, secs in results:
         rel = os.path.relpath(spec, ROOT) if spec.startswith(ROOT + os.sep) else spec
         if verdict == "differs":
             print(f"DIFFERS {rel}: {msg}")
+        elif verdict == "sanitizer":
+            print(f"SANITIZER {rel}: {msg}")
         elif verdict == "timeouts":
             print(f"{'DIFFERS' if strict_timeouts else 'WARNING'} {rel}: {msg}")
         elif not quiet:
             print(f"ok      {rel} ({msg}, {secs:.1f} s for {runs} runs)")
     slow = sorted(results, key=lambda r: -r[3])[:5]
     print(f"determinism: {len(specs)} specs x {runs} runs in {time.monotonic() - t0:.0f} s "
-          f"(--jobs {jobs}); {len(differs)} differ, {len(partial)} with some runs timed out; "
+          f"(--jobs {jobs}); {len(differs)} differ, {len(partial)} with some runs timed out, "
+          f"{len(sanitizer)} with sanitizer reports; "
           f"slowest: " + ", ".join(f"{os.path.basename(r[0])} {r[3]:.1f} s" for r in slow))
-    bad = differs + (partial if strict_timeouts else [])
+    bad = differs + sanitizer + (partial if strict_timeouts else [])
     return 1 if bad or not specs else 0
 
 
@@ -229,6 +242,8 @@ elif stem == "extra_key" and k == 1:
 elif stem == "not_json":
     print(f"no json {k}")
     sys.exit(0)
+elif stem == "sanitizer":
+    rc = 86
 elif stem == "hangs":
     time.sleep(30)
 elif stem == "hangs_once" and k == 0:
@@ -245,6 +260,7 @@ SELF_CASES = {
     "key_order": (True, "key order differs"),
     "extra_key": (True, "/warnings"),
     "not_json": (True, "not JSON"),
+    "sanitizer": (True, "a sanitizer report (exit 86)"),
     "hangs": (False, "ok "),              # killed every time: the same result
     "hangs_once": (False, "WARNING"),     # only one run timed out: a warning by default
 }
@@ -278,7 +294,7 @@ def self_test():
                 if strict:
                     bad, text = True, "DIFFERS"
                 line = next((ln for ln in lines if f"{stem}.yaml" in ln), "")
-                ok = bool(line) and text in line and line.startswith("DIFFERS") == bad
+                ok = bool(line) and text in line and line.startswith(("DIFFERS", "SANITIZER")) == bad
                 allok &= ok
                 print(f"[{'ok' if ok else 'BAD'}] {stem}{' (strict)' if strict else ''}: "
                       f"expected {'a report' if bad else 'no failure'} with {text!r}; "
