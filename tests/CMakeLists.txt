@@ -40,8 +40,11 @@ endforeach()
 add_test(NAME solve.checker_can_fail
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_solution.py --self-test --idapbc ${BIN})
 
+# One mutant per check of each checker, each rejected by the check it was planted for; the
+# shipped specs derived once each, on two worker processes.
 add_test(NAME golden.checker_can_fail
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/test_check_pdes.py)
+set_tests_properties(golden.checker_can_fail PROPERTIES PROCESSORS 2)
 add_test(NAME golden.paper_errata
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/crosscheck_paper.py)
 
@@ -82,3 +85,14 @@ add_test(NAME repeat.collect_common_factors_recursion
 # the normal binary: exit 0, 1 or 2 within 5 s, never a crash or a hang.
 add_test(NAME fuzz_regressions COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/fuzz/replay.py --idapbc ${BIN}
                                        --dir ${SRC}/tests/fuzz)
+
+# Issue 12: the same spec and options give the same output on every run. Every spec under
+# specs/ and tests/ (not tests/errors, tests/fuzz) solved 3 times, each in its own process;
+# outputs without "timing" keys and exit codes compared. determinism.self_test shows that a
+# fake binary whose output changes between runs is reported.
+add_test(NAME determinism
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/determinism.py --idapbc ${BIN} --jobs 2
+                 --quiet)
+set_tests_properties(determinism PROPERTIES PROCESSORS 2 TIMEOUT 900)
+add_test(NAME determinism.self_test
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/determinism.py --self-test)
