@@ -154,6 +154,8 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     if (!k.family.empty()) kj["family"] = k.family;
     if (k.solution) kj["solution"] = to_string(*k.solution);
     if (!k.choice.empty()) kj["choice"] = k.choice;
+    if (k.constant) kj["constant"] = k.constant->get_name();  // still free (no controller stage)
+    if (!k.candidates.empty()) kj["admissible_constants"] = k.candidates;
     if (k.M_d) j["M_d"] = matrix_json(*k.M_d);
     if (k.J_2) j["J_2"] = matrix_json(*k.J_2);
     if (k.M_d_positive) kj["M_d_positive_at_equilibrium"] = *k.M_d_positive;

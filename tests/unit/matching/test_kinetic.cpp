@@ -12,8 +12,19 @@ using namespace idapbc;
 
 namespace {
 
+// The solution stage keeps a one-constant family of M_d symbolic (the control stage chooses
+// the constant); these tests look at its first admissible constant, as the solution stage
+// reported it before the choice moved (issue 12).
+solution::Solution at_first_constant(solution::Solution s) {
+  if (!s.kinetic || !s.kinetic->constant) return s;
+  EXPECT_FALSE(s.kinetic->candidates.empty());
+  auto i = solution::instantiate(s, s.kinetic->candidates.front());
+  EXPECT_TRUE(i.has_value());
+  return i ? *i : s;
+}
+
 solution::Solution solve(const std::string& y) {
-  return solution::solve(pipeline::run_pdes({"t.yaml", y}), Deadline(30));
+  return at_first_constant(solution::solve(pipeline::run_pdes({"t.yaml", y}), Deadline(30)));
 }
 
 model::Model model_of(const std::string& y) { return model::build_model(test::read(y)); }
@@ -27,7 +38,7 @@ struct Run {
 };
 Run run(const std::string& y) {
   Run r{pipeline::run_pdes({"t.yaml", y}), {}};
-  r.s = solution::solve(r.p, Deadline(30));
+  r.s = at_first_constant(solution::solve(r.p, Deadline(30)));
   return r;
 }
 
@@ -467,3 +478,49 @@ design:
   EXPECT_FALSE(s.kinetic->verified);
   EXPECT_NE(s.status(), Status::solved);
 }
+
+namespace {
+
+// Issue 12: the family constant of M_d stays free in the solution stage (its potential-energy
+// PDE solved once, symbolic in C); each admissible value is an instance, checked again by
+// substitution; the control stage picks the first for which x* is assigned.
+TEST(Kinetic, FamilyConstantStaysFreeUntilTheController) {
+  auto s = solution::solve(pipeline::run_pdes(spec::read_source(IDAPBC_SOURCE_DIR "/specs/cable_spatial.yaml")),
+                           Deadline(30));
+  ASSERT_TRUE(s.kinetic && s.kinetic->constant);
+  const GiNaC::symbol C = *s.kinetic->constant;
+  EXPECT_EQ(C.get_name(), "C");
+  EXPECT_EQ(s.kinetic->candidates, (std::vector<int>{0, 1, -1, 2, -2}));
+  ASSERT_TRUE(s.kinetic->M_d);
+  EXPECT_TRUE(s.kinetic->M_d->has(C));
+  ASSERT_EQ(s.status(), Status::solved);
+  for (int value : s.kinetic->candidates) {
+    auto i = solution::instantiate(s, value);
+    ASSERT_TRUE(i.has_value()) << value;
+    EXPECT_FALSE(i->kinetic->constant.has_value());
+    EXPECT_FALSE(i->kinetic->M_d->has(C));
+    for (const auto& inv : i->solutions.back().invariants) EXPECT_FALSE(inv.value.has(C));
+  }
+  auto r = pipeline::run_solve(spec::read_source(IDAPBC_SOURCE_DIR "/specs/cable_spatial.yaml"), Deadline(30));
+  ASSERT_TRUE(r.controller && r.controller->chosen);
+  ASSERT_TRUE(r.solution.kinetic);
+  EXPECT_EQ(r.solution.kinetic->candidates, (std::vector<int>{0}));  // the instance reported
+  EXPECT_FALSE(r.solution.kinetic->M_d->has(C));
+}
+
+// An instance says what M_d is there: with Md22 = C (an inertia wheel), C = 0 is not
+// admissible (M_d indefinite at q*), C = 1 is.
+TEST(Kinetic, InstancesReportTheirOwnMd) {
+  auto s = solution::solve(
+      pipeline::run_pdes(spec::read_source(IDAPBC_SOURCE_DIR "/tests/golden/unseen/iwp_unknown_md22.yaml")),
+      Deadline(30));
+  ASSERT_TRUE(s.kinetic && s.kinetic->constant);
+  EXPECT_EQ(s.kinetic->candidates.front(), 1);
+  auto zero = solution::instantiate(s, 0), one = solution::instantiate(s, 1);
+  ASSERT_TRUE(zero && one);
+  ASSERT_TRUE(zero->kinetic->M_d_positive && one->kinetic->M_d_positive);
+  EXPECT_FALSE(*zero->kinetic->M_d_positive);
+  EXPECT_TRUE(*one->kinetic->M_d_positive);
+}
+
+}  // namespace
