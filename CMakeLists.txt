@@ -74,7 +74,7 @@ function(idapbc_stage name)
   target_link_libraries(idapbc_${name} PUBLIC ${S_DEPS} PRIVATE idapbc_warnings)
 endfunction()
 
-idapbc_stage(core SOURCES lib/core/src/error.cpp lib/core/src/suggest.cpp
+idapbc_stage(core SOURCES lib/core/src/error.cpp lib/core/src/cli_errors.cpp lib/core/src/suggest.cpp
              DEPS fmt::fmt)
 idapbc_stage(expr SOURCES lib/expr/src/symbol_table.cpp lib/expr/src/parse.cpp
              lib/expr/src/algebra.cpp lib/expr/src/tex_name.cpp lib/expr/src/print.cpp

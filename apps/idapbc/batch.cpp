@@ -19,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include "idapbc/core/errors.hpp"
 #include "idapbc/emit/names.hpp"
 
 extern char** environ;
@@ -192,7 +193,7 @@ std::string junit(const std::vector<Outcome>& rs, double seconds) {
 int run_batch(const BatchOptions& o) {
   const std::vector<std::string> files = collect(o.inputs);
   if (files.empty()) {
-    std::cerr << "idapbc: error[usage]: batch: no spec files (*.yaml, *.yml, *.json) found\n";
+    std::cerr << errors::no_spec_files().format() << "\n";
     return 2;
   }
   std::error_code ec;
@@ -236,7 +237,7 @@ int run_batch(const BatchOptions& o) {
     std::ofstream out(o.junit);
     out << junit(results, seconds);
     if (!out) {
-      std::cerr << o.junit << ": error[io]: cannot write the JUnit file\n";
+      std::cerr << errors::cannot_write({o.junit, 0, 0, ""}, "the JUnit file").format() << "\n";
       return 2;
     }
   }

@@ -17,6 +17,7 @@
 #include <iostream>
 
 #include "batch.hpp"
+#include "idapbc/core/errors.hpp"
 #include "idapbc/emit/code.hpp"
 #include "idapbc/emit/names.hpp"
 #include "idapbc/pipeline/pipeline.hpp"
@@ -24,6 +25,7 @@
 namespace {
 
 using idapbc::ExitCode;
+namespace errors = idapbc::errors;
 
 int code(ExitCode c) { return static_cast<int>(c); }
 
@@ -50,7 +52,7 @@ std::vector<double> numbers(const std::string& text, const std::string& option) 
     char* end = nullptr;
     double d = std::strtod(item.c_str(), &end);
     if (end == item.c_str() || *end != '\0' || !std::isfinite(d))
-      throw idapbc::UserError("usage", {"idapbc", 0, 0, ""}, option + ": '" + item + "' is not a number");
+      throw errors::not_a_number(option, item);
     v.push_back(d);
     item.clear();
   };
@@ -65,7 +67,7 @@ std::vector<double> numbers(const std::string& text, const std::string& option) 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
-  if (!out) throw idapbc::UserError("io", {path, 0, 0, ""}, "cannot write the file");
+  if (!out) throw errors::cannot_write({path, 0, 0, ""}, "the file");
 }
 
 int write_output(const Options& o, const std::string& text) {
@@ -78,7 +80,7 @@ int write_output(const Options& o, const std::string& text) {
   out << text;
   if (!text.empty() && text.back() != '\n') out << '\n';
   if (!out) {
-    std::cerr << o.output << ": error[io]: cannot write the output file\n";
+    std::cerr << errors::cannot_write({o.output, 0, 0, ""}, "the output file").format() << "\n";
     return code(ExitCode::bad_input);
   }
   return code(ExitCode::ok);
@@ -104,8 +106,7 @@ class Watchdog {
     if (seconds <= 0) return;
     stdout_msg_ = o.format == "json" ? "{\"status\": \"unsolved\", \"reason\": \"time limit reached\", \"timed_out\": true}\n"
                                      : "status: unsolved (time limit reached)\n";
-    stderr_msg_ = o.spec + ": error[timeout]: the time limit of " + std::to_string(seconds) +
-                  " s was reached; nothing is reported that was not verified\n";
+    stderr_msg_ = errors::time_limit({o.spec, 0, 0, ""}, seconds).format() + "\n";
     thread_ = std::thread([this, seconds] {
       auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds + 1.0);
       std::unique_lock<std::mutex> lock(mutex_);
@@ -141,6 +142,13 @@ idapbc::Stage expire_stage(const std::string& name) {
   return idapbc::Stage::none;
 }
 
+// Why no controller was chosen (the result has none or none is chosen).
+std::string why_no_controller(const idapbc::pipeline::Solved& result) {
+  const auto& c = result.controller;
+  if (!c) return errors::no_complete_solution(idapbc::emit::name(result.solution.status()));
+  return c->equilibrium.reason.empty() ? c->reason : c->equilibrium.reason;
+}
+
 int run_solve(const Options& o) {
   if (o.emit == "pdes" || o.emit == "pfaffian") return run_pdes(o);
   Watchdog watchdog(o.timeout, o);
@@ -153,9 +161,7 @@ int run_solve(const Options& o) {
   if (o.format == "c" || o.format == "python" || o.format == "matlab") {
     const auto& c = result.controller;
     if (!c || !c->chosen) {
-      std::string why = !c ? "the matching PDEs have no complete solution (status " + std::string(idapbc::emit::name(sol.status())) + ")"
-                           : c->equilibrium.reason.empty() ? c->reason : c->equilibrium.reason;
-      std::cerr << o.spec << ": error[no_controller]: no controller to emit: " << why << "\n";
+      std::cerr << errors::no_controller({o.spec, 0, 0, ""}, why_no_controller(result)).format() << "\n";
       return code(ExitCode::not_solved);
     }
     auto lang = o.format == "c" ? idapbc::emit::Language::c
@@ -171,8 +177,9 @@ int run_solve(const Options& o) {
   int rc = write_output(o, text);
   if (rc != 0) return rc;
   if (result.limit != idapbc::Stage::none) {
-    std::cerr << o.spec << ": error[timeout]: the time limit of " << o.timeout << " s was reached in the "
-              << idapbc::emit::name(result.limit) << " stage; what was found before it is reported\n";
+    std::cerr << errors::time_limit_in_stage({o.spec, 0, 0, ""}, o.timeout, idapbc::emit::name(result.limit))
+                     .format()
+              << "\n";
     return code(ExitCode::timeout);
   }
   return result.complete(o.emit == "controller") ? code(ExitCode::ok) : code(ExitCode::not_solved);
@@ -186,29 +193,27 @@ int run_simulate(const Options& o) {
   const auto& sol = result.solution;
   for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
   if (result.limit != idapbc::Stage::none) {
-    std::cerr << o.spec << ": error[timeout]: the time limit of " << o.timeout << " s was reached in the "
-              << idapbc::emit::name(result.limit) << " stage, before the simulation\n";
+    std::cerr << errors::time_limit_before_simulation({o.spec, 0, 0, ""}, o.timeout,
+                                                      idapbc::emit::name(result.limit))
+                     .format()
+              << "\n";
     return code(ExitCode::timeout);
   }
   const auto& c = result.controller;
   if (!c || !c->chosen) {
-    std::string why = !c ? "the matching PDEs have no complete solution (status " + std::string(idapbc::emit::name(sol.status())) + ")"
-                         : c->equilibrium.reason.empty() ? c->reason : c->equilibrium.reason;
-    std::cerr << o.spec << ": error[no_controller]: nothing to simulate: " << why << "\n";
+    std::cerr << errors::nothing_to_simulate({o.spec, 0, 0, ""}, why_no_controller(result)).format() << "\n";
     return code(ExitCode::not_solved);
   }
   idapbc::simulate::Options so;
   so.t_end = o.t_end;
   so.x0 = numbers(o.x0, "--x0");
   if (!so.x0.empty() && so.x0.size() != c->equilibrium.coordinates.size())
-    throw idapbc::UserError("usage", {"idapbc", 0, 0, ""},
-                            "--x0 needs " + std::to_string(c->equilibrium.coordinates.size()) +
-                                " values, one per state, not " + std::to_string(so.x0.size()));
+    throw errors::x0_size(c->equilibrium.coordinates.size(), so.x0.size());
   idapbc::simulate::Simulation sim;
   try {
     sim = idapbc::simulate::simulate(sol, *c, so, deadline);
   } catch (const idapbc::Timeout&) {
-    std::cerr << o.spec << ": error[timeout]: the time limit of " << o.timeout << " s was reached during the simulation\n";
+    std::cerr << errors::time_limit_in_simulation({o.spec, 0, 0, ""}, o.timeout).format() << "\n";
     return code(ExitCode::timeout);
   }
   const std::string name = sol.pfaffian.matching.model.spec.name;
@@ -250,8 +255,7 @@ void limit_memory(double mib) {
 }
 
 int memory_exhausted(const Options& o) {
-  std::cerr << o.spec << ": error[memory]: the memory limit of " << o.memory_mib
-            << " MiB was reached; nothing is reported that was not verified\n";
+  std::cerr << errors::memory_limit({o.spec, 0, 0, ""}, o.memory_mib).format() << "\n";
   return code(ExitCode::timeout);
 }
 
@@ -313,7 +317,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "idapbc: error[usage]: " << e.what() << "; see 'idapbc --help'\n";
+    std::cerr << errors::command_line(e.what()).format() << "\n";
     return code(ExitCode::bad_input);
   }
 
@@ -337,7 +341,7 @@ int main(int argc, char** argv) {
     auto* se = dynamic_cast<const std::system_error*>(&e);
     if (se && se->code() == std::errc::resource_unavailable_try_again)
       return memory_exhausted(o);  // no memory left for a thread's stack
-    std::cerr << "idapbc: internal error (please report): " << e.what() << "\n";
+    std::cerr << errors::internal_error(e.what()) << "\n";
     return code(ExitCode::internal);
   }
   return code(ExitCode::bad_input);

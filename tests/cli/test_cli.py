@@ -102,6 +102,8 @@ class Cli(unittest.TestCase):
                 self.assertIn("pdes", json.load(f))
             p = run("pdes", shipped()[0], "-o", os.path.join(d, "no", "dir", "x"))
             self.assertEqual(p.returncode, 2)
+            self.assertEqual(p.stderr.strip(), os.path.join(d, "no", "dir", "x") +
+                             ": error[io]: cannot write the output file")
 
     def test_json_contract_on_every_shipped_spec(self):
         for spec in shipped():
@@ -193,7 +195,8 @@ class Cli(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             p = run("batch", d)
             self.assertEqual(p.returncode, 2)
-            self.assertIn("error[usage]", p.stderr)
+            self.assertEqual(p.stderr.strip(), "idapbc: error[usage]: batch: no spec files "
+                                               "(*.yaml, *.yml, *.json) found")
 
     def test_simulate_converges_and_writes_csv_and_svg(self):
         import xml.etree.ElementTree as ET

@@ -1,4 +1,4 @@
-// The wording of every user error, one named factory per case, so each
+// The wording of every diagnostic, one named factory per case, so each
 // message lives in one place and tests can pin it.
 #pragma once
 
@@ -70,5 +70,25 @@ UserError state_dependent(const Loc&, std::string_view what);
 // Design choices checked after solving
 UserError phi_arguments(const Loc&, std::string_view names, std::string_view allowed);
 UserError no_value(const Loc&, std::string_view parameter);  // simulation
+
+// The command line (apps/idapbc; lib/core/src/cli_errors.cpp). Usage errors
+// are located at the program ("idapbc: error[usage]: ..."); the others at
+// the spec or the file written. The exit code of each is main's to choose.
+UserError command_line(std::string_view what);  // what CLI11 rejected
+UserError not_a_number(std::string_view option, std::string_view item);
+UserError x0_size(std::size_t expected, std::size_t got);
+UserError no_spec_files();  // batch
+UserError cannot_write(const Loc&, std::string_view what);  // "the output file"
+// Why no controller was chosen when the matching PDEs are not all solved.
+std::string no_complete_solution(std::string_view status);
+UserError no_controller(const Loc&, std::string_view why);
+UserError nothing_to_simulate(const Loc&, std::string_view why);
+UserError time_limit(const Loc&, double seconds);  // the watchdog
+UserError time_limit_in_stage(const Loc&, double seconds, std::string_view stage);
+UserError time_limit_before_simulation(const Loc&, double seconds, std::string_view stage);
+UserError time_limit_in_simulation(const Loc&, double seconds);
+UserError memory_limit(const Loc&, double mib);
+// A bug in idapbc (an InternalError or any other exception): not a UserError.
+std::string internal_error(std::string_view what);
 
 }  // namespace idapbc::errors
