@@ -79,6 +79,14 @@ struct Checker {
   }
 };
 
+// Every right-hand side is 0 (each one tested).
+bool all_vanish(const std::vector<ex>& rhs) {
+  bool all = true;
+  for (const auto& r : rhs)
+    if (!expr::vanishes(r)) all = false;
+  return all;
+}
+
 bool has_unknown_functions(const matching::Pde& p) {
   for (const auto& c : p.coefficients)
     if (!expr::unknown_function_calls(c).empty()) return true;
@@ -255,10 +263,7 @@ std::optional<std::pair<ex, std::string>> reduced_particular(Checker& chk,
 // A particular solution: direct integration, then undetermined coefficients.
 std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Deadline& deadline,
                                                         const std::vector<integrals::Invariant>& inv = {}) {
-  bool homogeneous = true;
-  for (const auto& r : chk.rhs)
-    if (!expr::vanishes(r)) homogeneous = false;
-  if (homogeneous) return std::make_pair(ex(0), std::string("homogeneous equations"));
+  if (all_vanish(chk.rhs)) return std::make_pair(ex(0), std::string("homogeneous equations"));
   using Found = std::optional<std::pair<ex, std::string>>;
   // A method that GiNaC gives up inside (it throws on some inputs, such as a heuristic gcd
   // on a term order that depends on the run) has found nothing; the next one is tried
@@ -335,74 +340,87 @@ std::optional<std::pair<ex, std::string>> particular_of(Checker& chk, const Dead
   return std::nullopt;
 }
 
-}  // namespace
+// The steps of solve_one, in the order it calls them. Each fills in its part of the answer;
+// a step that decides the answer early says so by its return value.
 
-Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& deadline,
-                 std::vector<pfaffian::System>& systems, const GiNaC::exmap& values) {
-  Solved s;
+// Step 1. The unknown, and whether the equations are quasi-linear (P or R depends on u: the
+// solution is then implicit, in (x, u)). True, with the answer unsolved, when the coefficients
+// contain unknown functions (those of M_d, before the kinetic-energy matching is solved).
+bool unknown_functions_left(const std::vector<const matching::Pde*>& pdes, Solved& s) {
   const matching::Pde& first = *pdes[0];
   s.unknown = first.unknown;
-  std::vector<symbol> x = first.variables;
   for (const auto* p : pdes) {
     if (has_unknown_functions(*p)) {
       s.status = Status::unsolved;
       s.reason = "the coefficients contain unknown functions; solve for them first "
                  "(kinetic-energy matching)";
-      s.variables = x;
-      return s;
+      s.variables = first.variables;
+      return true;
     }
     for (const auto& c : p->coefficients)
       if (c.has(s.unknown)) s.implicit = true;
     if (p->rhs.has(s.unknown)) s.implicit = true;
   }
-  Checker chk;
-  // Linear in u: R_a = a_a u + b_a, P free of u. With X mu = a mu (mu = exp(w),
-  // X w = a), u = mu (Phi(invariants) + v), X v = b/mu (METHOD.md).
-  if (s.implicit) {
-    bool linear = true;
-    std::vector<ex> A, Bv;
-    std::vector<Operator> P;
-    for (const auto* p : pdes) {
-      for (const auto& c : p->coefficients)
-        if (c.has(s.unknown)) linear = false;
-      ex a = GiNaC::normal(p->rhs.diff(s.unknown));
-      ex b = GiNaC::normal(p->rhs - a * s.unknown);
-      if (a.has(s.unknown) || b.has(s.unknown)) linear = false;
-      A.push_back(a);
-      Bv.push_back(b);
-      P.push_back(Operator{p->coefficients});
-    }
-    if (linear && pdes.size() == 1) {  // systems: the compatibility conditions change; use (x, u)
-      Checker wchk{P, A, x, {}, values};
-      if (auto w = particular_of(wchk, deadline)) {
-        ex mu = expr::exp_of(w->first);
-        std::vector<ex> bmu;
-        for (const auto& b : Bv) bmu.push_back(expr::merge_exp(GiNaC::normal(b / mu)));
-        Checker vchk{P, bmu, x, {}, values};
-        bool mu_ok = true;
-        for (std::size_t a = 0; a < P.size(); ++a)
-          mu_ok = mu_ok && expr::vanishes(integrals::apply(P[a], mu, x) - A[a] * mu);
-        if (mu_ok) {
-          // The invariants of X, for integration along the characteristics on their level sets.
-          auto vinv = integrals::first_integrals(P, x, x.size() - integrals::field_rank(P, x), deadline, values);
-          for (auto& inv : vinv) inv.value = tidy(inv.value, x);
-          if (auto v = particular_of(vchk, deadline, vinv)) {
-            s.implicit = false;
-            s.multiplier = mu;
-            s.particular = expr::exp_to_power(expr::merge_exp(GiNaC::normal(mu * v->first)));
-            if (auto n = expr::cas_attempt([&] { return GiNaC::normal(*s.particular); })) s.particular = *n;
-            s.particular_method = "linear in " + s.unknown.get_name() + ": integrating factor " +
-                                  expr::print(mu) + ", then " + v->second;
-            chk = Checker{P, Bv, x, A, values};
-          }
-        }
-      }
-    }
+  return false;
+}
+
+// Step 2a. A quasi-linear equation that is linear in u: R = a u + b, P free of u. With
+// X mu = a mu (mu = exp(w), X w = a), u = mu (Phi(invariants) + v), X v = b/mu (METHOD.md,
+// "Quasi-linear and linear-in-u equations"). When that works, the answer is explicit again,
+// with its multiplier and particular solution, and the equations to check are X u = a u + b.
+std::optional<Checker> linear_in_u(const std::vector<const matching::Pde*>& pdes, Solved& s,
+                                   const Deadline& deadline, const GiNaC::exmap& values) {
+  const std::vector<symbol>& x = pdes[0]->variables;
+  bool linear = true;
+  std::vector<ex> A, Bv;
+  std::vector<Operator> P;
+  for (const auto* p : pdes) {
+    for (const auto& c : p->coefficients)
+      if (c.has(s.unknown)) linear = false;
+    ex a = GiNaC::normal(p->rhs.diff(s.unknown));
+    ex b = GiNaC::normal(p->rhs - a * s.unknown);
+    if (a.has(s.unknown) || b.has(s.unknown)) linear = false;
+    A.push_back(a);
+    Bv.push_back(b);
+    P.push_back(Operator{p->coefficients});
   }
-  if (s.multiplier) {
-    // chk is set up above
-  } else if (s.implicit) {
-    x.push_back(s.unknown);
+  // Systems: the compatibility conditions change; they are solved in (x, u).
+  if (!linear || pdes.size() != 1) return std::nullopt;
+  Checker wchk{P, A, x, {}, values};
+  auto w = particular_of(wchk, deadline);
+  if (!w) return std::nullopt;
+  ex mu = expr::exp_of(w->first);
+  std::vector<ex> bmu;
+  for (const auto& b : Bv) bmu.push_back(expr::merge_exp(GiNaC::normal(b / mu)));
+  Checker vchk{P, bmu, x, {}, values};
+  bool mu_ok = true;
+  for (std::size_t a = 0; a < P.size(); ++a)
+    mu_ok = mu_ok && expr::vanishes(integrals::apply(P[a], mu, x) - A[a] * mu);
+  if (!mu_ok) return std::nullopt;
+  // The invariants of X, for integration along the characteristics on their level sets.
+  auto vinv =
+      integrals::first_integrals(P, x, x.size() - integrals::field_rank(P, x), deadline, values);
+  for (auto& inv : vinv) inv.value = tidy(inv.value, x);
+  auto v = particular_of(vchk, deadline, vinv);
+  if (!v) return std::nullopt;
+  s.implicit = false;
+  s.multiplier = mu;
+  s.particular = expr::exp_to_power(expr::merge_exp(GiNaC::normal(mu * v->first)));
+  if (auto n = expr::cas_attempt([&] { return GiNaC::normal(*s.particular); })) s.particular = *n;
+  s.particular_method = "linear in " + s.unknown.get_name() + ": integrating factor " +
+                        expr::print(mu) + ", then " + v->second;
+  return Checker{P, Bv, x, A, values};
+}
+
+// Step 2b. The equations as given: X_a u = f_a in x or, quasi-linear, the characteristic
+// fields (P, R) in (x, u) with right-hand sides 0 (METHOD.md, "Quasi-linear and linear-in-u
+// equations").
+Checker equations_of(const std::vector<const matching::Pde*>& pdes, const Solved& s,
+                     const GiNaC::exmap& values) {
+  Checker chk;
+  chk.x = pdes[0]->variables;
+  if (s.implicit) {
+    chk.x.push_back(s.unknown);
     for (const auto* p : pdes) {
       Operator op{p->coefficients};
       op.coefficients.push_back(p->rhs);
@@ -415,20 +433,31 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
       chk.rhs.push_back(p->rhs);
     }
   }
-  chk.x = x;
   chk.values = values;
-  s.variables = x;
+  return chk;
+}
 
-  // Rows 0 = f.
+// Step 3. A row X_a = 0 with f_a != 0 reads 0 = f_a: true, with the answer incompatible and
+// f_a the obstruction.
+bool zero_row_incompatible(const Checker& chk, Solved& s) {
   for (std::size_t a = 0; a < chk.ops.size(); ++a)
     if (is_zero_field(chk.ops[a]) && !expr::vanishes(chk.rhs[a])) {
       s.status = Status::incompatible;
       s.obstruction = GiNaC::normal(chk.rhs[a]);
       s.reason = "a matching equation reduces to 0 = obstruction";
-      return s;
+      return true;
     }
+  return false;
+}
 
-  // Lie closure and compatibility.
+// Step 4. The Lie closure of the X_a (brackets added until the span stops growing, at most
+// kMaxClosure fields) with each bracket's right-hand side X_i f_j - X_j f_i, checked for
+// compatibility (METHOD.md, "Several equations in one unknown"). Sets the closure's rank and
+// the n - rank invariants expected, and returns the closure's fields; nothing, with the answer
+// incompatible and its obstruction, when a bracket in the span has the wrong right-hand side.
+std::optional<std::vector<Operator>> lie_closure(const Checker& chk, Solved& s,
+                                                 const Deadline& deadline) {
+  const std::vector<symbol>& x = chk.x;
   std::vector<Operator> L = chk.ops;
   std::vector<ex> f = chk.rhs;
   for (std::size_t i = 0; i < L.size(); ++i) {
@@ -442,7 +471,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
           s.status = Status::incompatible;
           s.obstruction = g;
           s.reason = "the operators commute but X_i f_j - X_j f_i is not 0";
-          return s;
+          return std::nullopt;
         }
         continue;
       }
@@ -455,7 +484,7 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
           s.status = Status::incompatible;
           s.obstruction = obs;
           s.reason = "[X_i, X_j] = sum c_k X_k but X_i f_j - X_j f_i - sum c_k f_k is not 0";
-          return s;
+          return std::nullopt;
         }
       } else if (L.size() < kMaxClosure) {
         L.push_back(B);
@@ -465,73 +494,98 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
   }
   s.closure_rank = integrals::field_rank(L, x);
   s.expected_invariants = x.size() - s.closure_rank;
+  return L;
+}
 
-  // Invariants.
-  // A time limit keeps what was found (verified below) and reports the rest as missing.
+// Step 5. The common invariants (first integrals) of the X_a, tidied (METHOD.md, "One linear
+// equation"). A time limit keeps what was found (verified later) and reports the rest as
+// missing.
+void find_invariants(const Checker& chk, Solved& s, const Deadline& deadline) {
   try {
-    s.invariants = integrals::first_integrals(chk.ops, x, s.expected_invariants, deadline, values);
+    s.invariants =
+        integrals::first_integrals(chk.ops, chk.x, s.expected_invariants, deadline, chk.values);
   } catch (const Timeout&) {
     s.timed_out = true;
   }
-  for (auto& inv : s.invariants) inv.value = tidy(inv.value, x);
-  drop_invariant_denominators(s.invariants, x);
+  for (auto& inv : s.invariants) inv.value = tidy(inv.value, chk.x);
+  drop_invariant_denominators(s.invariants, chk.x);
+}
 
-  // Particular solution.
-  bool homogeneous = true;
-  for (const auto& r : chk.rhs)
-    if (!expr::vanishes(r)) homogeneous = false;
-  if (!s.implicit && !s.multiplier && !s.timed_out) {
-    try {
-      if (auto pp = particular_of(chk, deadline, s.invariants)) {
-        s.particular = pp->first;
-        s.particular_method = pp->second;
-      }
-    } catch (const Timeout&) {
-      s.timed_out = true;
+// Step 6. A particular solution u_p (X_a u_p = f_a, METHOD.md, "One linear equation"), unless
+// the answer is implicit, already has one (linear in u) or the time limit was reached.
+void find_particular(Checker& chk, Solved& s, const Deadline& deadline) {
+  if (s.implicit || s.multiplier || s.timed_out) return;
+  try {
+    if (auto pp = particular_of(chk, deadline, s.invariants)) {
+      s.particular = pp->first;
+      s.particular_method = pp->second;
     }
+  } catch (const Timeout&) {
+    s.timed_out = true;
   }
+}
 
-  // Verification of everything returned.
+// Step 7. Every invariant and the particular solution substituted back into every equation
+// (METHOD.md, "Verifying an answer"); the weakest evidence obtained is kept.
+void verify(Checker& chk, Solved& s) {
   bool all = true;
   for (const auto& inv : s.invariants) all = all && chk.holds(inv.value, true);
   if (s.particular) all = all && chk.holds(*s.particular, false);
   s.verified = all;
   s.verified_by = chk.evidence;
+}
 
-  bool complete = s.invariants.size() == s.expected_invariants && (s.implicit || s.particular);
-  if (s.implicit && all && complete) {
-    bool has_u = false;
-    for (const auto& inv : s.invariants) has_u = has_u || inv.value.has(s.unknown);
-    if (!has_u) {
-      s.status = Status::incompatible;
-      s.reason = s.expected_invariants == 0
-                     ? "the Lie closure of the characteristic fields in (x, u) has full rank: no integral surface u(x) exists"
-                     : "no first integral involves the unknown: no integral surface u(x) exists";
-      if (s.closure_rank == x.size()) {
-        GiNaC::matrix M(static_cast<unsigned>(x.size()), static_cast<unsigned>(x.size()));
-        // The determinant of independent closure fields, nonzero: the obstruction.
-        std::vector<Operator> indep;
-        for (const auto& op : L) {
-          indep.push_back(op);
-          if (integrals::field_rank(indep, x) < indep.size()) indep.pop_back();
-          if (indep.size() == x.size()) break;
-        }
-        if (indep.size() == x.size()) {
-          for (unsigned i = 0; i < x.size(); ++i)
-            for (unsigned j = 0; j < x.size(); ++j) M(i, j) = indep[i].coefficients[j];
-          s.obstruction = GiNaC::normal(M.determinant());
-        }
-      }
-      s.invariants.clear();
-      return s;
-    }
+// All the invariants expected, and the particular solution unless the answer is implicit.
+bool complete(const Solved& s) {
+  return s.invariants.size() == s.expected_invariants && (s.implicit || s.particular);
+}
+
+// The determinant of n independent fields of the closure L in (x, u), if it has them: nonzero
+// where the closure has full rank.
+std::optional<ex> closure_determinant(const std::vector<Operator>& L,
+                                      const std::vector<symbol>& x) {
+  GiNaC::matrix M(static_cast<unsigned>(x.size()), static_cast<unsigned>(x.size()));
+  std::vector<Operator> indep;
+  for (const auto& op : L) {
+    indep.push_back(op);
+    if (integrals::field_rank(indep, x) < indep.size()) indep.pop_back();
+    if (indep.size() == x.size()) break;
   }
-  if (!all) {
+  if (indep.size() != x.size()) return std::nullopt;
+  for (unsigned i = 0; i < x.size(); ++i)
+    for (unsigned j = 0; j < x.size(); ++j) M(i, j) = indep[i].coefficients[j];
+  return GiNaC::normal(M.determinant());
+}
+
+// Step 8. Implicit, verified and complete, but no first integral involves u: no integral
+// surface u(x) exists (METHOD.md, "Quasi-linear and linear-in-u equations"). True, with the
+// answer incompatible, no invariants and, when the closure has full rank, the determinant of
+// its fields as the obstruction.
+bool no_integral_surface(Solved& s, const std::vector<Operator>& L, const std::vector<symbol>& x) {
+  if (!(s.implicit && s.verified && complete(s))) return false;
+  bool has_u = false;
+  for (const auto& inv : s.invariants) has_u = has_u || inv.value.has(s.unknown);
+  if (has_u) return false;
+  s.status = Status::incompatible;
+  s.reason = s.expected_invariants == 0
+                 ? "the Lie closure of the characteristic fields in (x, u) has full rank: no "
+                   "integral surface u(x) exists"
+                 : "no first integral involves the unknown: no integral surface u(x) exists";
+  if (s.closure_rank == x.size())
+    if (auto det = closure_determinant(L, x)) s.obstruction = *det;
+  s.invariants.clear();
+  return true;
+}
+
+// Step 9. The status and its reason: unsolved when the verification failed (nothing is
+// returned then), solved when complete, partial when something was found, else unsolved.
+void decide_status(Solved& s, bool homogeneous) {
+  if (!s.verified) {
     s.status = Status::unsolved;
     s.reason = "verification failed";
     s.invariants.clear();
     s.particular.reset();
-  } else if (complete && !s.timed_out) {
+  } else if (complete(s) && !s.timed_out) {
     s.status = Status::solved;
   } else if (!s.invariants.empty() || (s.particular && !homogeneous)) {
     s.status = Status::partial;
@@ -543,36 +597,77 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
     s.reason = "no first integral or particular solution was found";
   }
   if (s.timed_out) s.reason = "time limit reached; " + s.reason;
+}
 
-  // The Pfaffian combinations used.
-  if (!systems.empty()) {
-    for (const auto& inv : s.invariants) {
-      pfaffian::Combination c;
-      c.multipliers = inv.multipliers;
-      if (!s.implicit) c.multipliers.push_back(0);
-      c.use = "invariant " + expr::print(inv.value) + " (" + inv.method + ")";
-      if (c.multipliers.size() == 3) {
-        std::vector<symbol> v = first.variables;
-        v.push_back(first.unknown);
-        c.curl_test = pfaffian::curl_test(c.multipliers, v);
-      } else {
-        c.curl_test = GiNaC::ex();  // defined for three variables only
-      }
-      systems[0].combinations.push_back(c);
-    }
-    if (s.particular && !homogeneous) {
-      pfaffian::Combination c;
-      for (const auto& v : first.variables) c.multipliers.push_back(GiNaC::normal(s.particular->diff(v)));
-      c.multipliers.push_back(-1);
-      c.use = "particular (" + s.particular_method + ")";
-      if (c.multipliers.size() == 3) {
-        std::vector<symbol> v = first.variables;
-        v.push_back(first.unknown);
-        c.curl_test = pfaffian::curl_test(c.multipliers, v);
-      }
-      systems[0].combinations.push_back(c);
-    }
+// The curl test of a combination's multipliers in (x, u) (METHOD.md, "One linear equation":
+// the form is exact when it is 0); defined for three variables only, 0 otherwise.
+ex curl_in_x_u(const std::vector<ex>& multipliers, const matching::Pde& first) {
+  if (multipliers.size() != 3) return GiNaC::ex();
+  std::vector<symbol> v = first.variables;
+  v.push_back(first.unknown);
+  return pfaffian::curl_test(multipliers, v);
+}
+
+// Step 10. The Pfaffian combinations used, recorded in the first characteristic system: one per
+// invariant (its multipliers) and one for a particular solution of inhomogeneous equations
+// (du_p - du).
+void record_combinations(const Solved& s, const matching::Pde& first, bool homogeneous,
+                         std::vector<pfaffian::System>& systems) {
+  if (systems.empty()) return;
+  for (const auto& inv : s.invariants) {
+    pfaffian::Combination c;
+    c.multipliers = inv.multipliers;
+    if (!s.implicit) c.multipliers.push_back(0);
+    c.use = "invariant " + expr::print(inv.value) + " (" + inv.method + ")";
+    c.curl_test = curl_in_x_u(c.multipliers, first);
+    systems[0].combinations.push_back(c);
   }
+  if (s.particular && !homogeneous) {
+    pfaffian::Combination c;
+    for (const auto& v : first.variables)
+      c.multipliers.push_back(GiNaC::normal(s.particular->diff(v)));
+    c.multipliers.push_back(-1);
+    c.use = "particular (" + s.particular_method + ")";
+    c.curl_test = curl_in_x_u(c.multipliers, first);
+    systems[0].combinations.push_back(c);
+  }
+}
+
+}  // namespace
+
+// The solution of one unknown's PDEs X_a u = f_a as a straight list of steps (the models are
+// lib/pipeline and Halide's Lower.cpp); each step is documented above.
+Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& deadline,
+                 std::vector<pfaffian::System>& systems, const GiNaC::exmap& values) {
+  Solved s;
+  // 1. The unknown; quasi-linear equations make the answer implicit. Unknown functions in the
+  //    coefficients: unsolved.
+  if (unknown_functions_left(pdes, s)) return s;
+  // 2. The equations to solve and check answers against: linear in u, solved through an
+  //    integrating factor; otherwise as given, in x or, quasi-linear, in (x, u).
+  std::optional<Checker> linear =
+      s.implicit ? linear_in_u(pdes, s, deadline, values) : std::nullopt;
+  Checker chk = linear ? std::move(*linear) : equations_of(pdes, s, values);
+  s.variables = chk.x;
+  // 3. A row 0 = f_a with f_a != 0: incompatible.
+  if (zero_row_incompatible(chk, s)) return s;
+  // 4. Lie closure and compatibility of the right-hand sides: incompatible, with the
+  //    obstruction, or the number of invariants expected.
+  const std::optional<std::vector<Operator>> closure = lie_closure(chk, s, deadline);
+  if (!closure) return s;
+  // 5. The invariants (first integrals).
+  find_invariants(chk, s, deadline);
+  // 6. The particular solution.
+  const bool homogeneous = all_vanish(chk.rhs);
+  find_particular(chk, s, deadline);
+  // 7. Verification of everything returned.
+  verify(chk, s);
+  // 8. Implicit: no first integral involves u, so no integral surface exists (incompatible).
+  if (no_integral_surface(s, *closure, chk.x)) return s;
+  // 9. The status: solved, partial or unsolved, with the reason.
+  decide_status(s, homogeneous);
+  // 10. The Pfaffian combinations used.
+  record_combinations(s, *pdes[0], homogeneous, systems);
   return s;
 }
 
