@@ -283,6 +283,7 @@ class Cli(unittest.TestCase):
     def test_time_limit_in_each_stage(self):
         cases = [("pendubot.yaml", "kinetic", "kinetic-energy matching"),
                  ("pendubot_pe.yaml", "solve", "solution"),
+                 ("pendubot.yaml", "solve", "solution"),
                  ("mems_switch.yaml", "solve", "solution"),
                  ("mems_switch.yaml", "controller", "controller"),
                  ("pendubot.yaml", "controller", "controller")]
@@ -294,6 +295,9 @@ class Cli(unittest.TestCase):
             self.assertIn(f"error[timeout]: the time limit of 60 s was reached in the {name} stage",
                           p.stderr)
             self.assertTrue(j["pdes"], (spec, stage))  # the derived PDEs are kept
+            if (spec, stage) == ("pendubot.yaml", "solve"):
+                self.assertEqual(j["kinetic"]["status"], "solved")  # the stage before is kept
+                self.assertTrue(j["kinetic"]["verified"])
             if stage == "kinetic":
                 self.assertTrue(j["kinetic"]["conditions"])  # so are the KE conditions
                 self.assertEqual(j["kinetic"]["status"], "unsolved")

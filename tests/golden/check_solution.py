@@ -1835,10 +1835,10 @@ def controller_cases():
         return spec, d
     spec, d = user_phi("-c*xi1 - (xi1 - c)^2")
     cases.append(("controller: correct 'not assignable' (the spec's Phi makes a saddle)", spec,
-                  d, True))
+                  d, None))
     spec, d = user_phi("-c*xi1 + (xi1 - c)^2/2")
     cases.append(("controller: 'not assignable' claimed for a spec's Phi that assigns x*", spec,
-                  d, False))
+                  d, "the spec's Phi gives a positive definite Hessian"))
 
     cases.append(("controller: correct mechanical controller (K_v = 2)", SELF_MECH_SPEC,
                   copy.deepcopy(SELF_MECH_GOOD), None))

@@ -53,9 +53,18 @@ Solved run_solve(const spec::SourceText& source, const Deadline& deadline, bool 
   };
   // 1-4. as above.
   pfaffian::Pfaffian p = run_pdes(source);
-  // 5. First integrals, particular solution, verification by substitution.
-  solution::Solution s = solution::solve(p, deadline_of({Stage::kinetic, Stage::solve}));
-  // 6. H_d and the feedback law with Phi symbolic; the closed loop checked.
+  // 5. First integrals, particular solution, verification by substitution. Mechanical specs
+  //    with M_d unknown in two steps: 5a. the kinetic-energy matching solved for M_d's unknown
+  //    (J_2 eliminated; a one-constant family kept symbolic); 5b. M_d and J_2, and the
+  //    potential-energy PDE with that M_d.
+  const model::Model& m = p.matching.model;
+  solution::Solution s =
+      m.spec.kind == spec::Kind::mechanical && m.kinetic_shaping
+          ? solution::solve_potential(solution::solve_kinetic(p, deadline_of({Stage::kinetic})),
+                                      deadline_of({Stage::solve}))
+          : solution::solve(p, deadline_of({Stage::kinetic, Stage::solve}));
+  // 6. H_d and the feedback law, Phi and (for a family of M_d) its constant chosen so that x*
+  //    is a certified strict minimum; the closed loop checked.
   if (!controller) return finished(std::move(s), std::nullopt);
   auto c = control::build_controller(s, deadline_of({Stage::controller}));
   return finished(std::move(s), std::move(c));

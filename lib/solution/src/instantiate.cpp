@@ -42,7 +42,7 @@ bool instantiate_solved(Solved& s, const std::vector<matching::Pde>& pdes, const
   auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(m, GiNaC::subs_options::no_pattern)); };
   std::vector<ex> values;
   for (auto& inv : s.invariants) {
-    inv.value = sub(inv.value);
+    inv.value = tidy(sub(inv.value), s.variables);
     for (auto& l : inv.multipliers) l = sub(l);
     if (!expr::depends_on(inv.value, s.variables)) return false;  // became a constant
     values.push_back(inv.value);

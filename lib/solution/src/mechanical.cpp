@@ -10,7 +10,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <utility>
+
+#include "idapbc/expr/gave_up.hpp"
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/print.hpp"
@@ -176,12 +179,13 @@ std::optional<ex> to_symbols(const ex& c, const ex& call, const symbol& u, const
   return r;
 }
 
-}  // namespace
-
-void solve_mechanical(Solution& out, const Deadline& deadline) {
+// The kinetic-energy stage's work (see solve_kinetic): the conditions, and M_d's unknown
+// solved from them; the result goes into `out`, kept as far as it got when the time limit
+// interrupts it.
+void kinetic_stage(KineticStage& out, const Deadline& deadline) {
   const model::Model& m0 = out.pfaffian.matching.model;
-  Kinetic kin;
-  matching::Kinetic km = matching::kinetic_matching(m0);
+  Kinetic& kin = out.kinetic;
+  matching::Kinetic& km = out.matching;
   // Only the factors that can vanish on an admissible M_d (see essential_part).
   const ex det_Md = GiNaC::normal(m0.M_d.determinant()).numer();
   for (auto& c : km.conditions) c = essential_part(c, det_Md);
@@ -190,22 +194,12 @@ void solve_mechanical(Solution& out, const Deadline& deadline) {
   GiNaC::exset calls;
   for (unsigned i = 0; i < m0.M_d.rows(); ++i)
     for (unsigned j = 0; j < m0.M_d.cols(); ++j) collect_calls(m0.M_d(i, j), calls);
-  GiNaC::exmap solved;  // f(args) -> expression, D[k](f)(args) -> derivative
-  std::optional<GiNaC::exmap> first_constant;  // the family at its first admissible constant
-  ex first_value;
+  GiNaC::exmap& solved = out.solved;  // f(args) -> expression, D[k](f)(args) -> derivative
 
   if (calls.empty()) {
     if (!kin.conditions.empty()) {
       kin.status = Status::incompatible;
       kin.reason = "M_d does not satisfy the kinetic-energy matching for any J_2 linear in p";
-      out.kinetic = kin;
-      Solved s;
-      s.status = Status::incompatible;
-      s.reason = kin.reason;
-      s.obstruction = kin.conditions[0];
-      s.unknown = out.pfaffian.matching.unknown;
-      s.variables = m0.coordinates;
-      out.solutions.push_back(s);
       return;
     }
     kin.status = Status::solved;
@@ -275,13 +269,7 @@ void solve_mechanical(Solution& out, const Deadline& deadline) {
       std::vector<pfaffian::System> none;
       Solved ks = solve_one(ptrs, deadline, none, out.pfaffian.matching.model.parameter_values);
       kin.pde = ks;
-      if (ks.timed_out) {  // the limit in this stage: the conditions and what was found are kept
-        kin.status = Status::unsolved;
-        kin.reason = "time limit reached";
-        kin.timed_out = true;
-        out.kinetic = kin;
-        throw Timeout();
-      }
+      if (ks.timed_out) throw Timeout();  // the conditions and what was found are kept
       // An invariant linear in u gives u = (C - B)/A.
       std::optional<std::pair<ex, ex>> family;
       for (const auto& inv : ks.invariants) {
@@ -302,6 +290,7 @@ void solve_mechanical(Solution& out, const Deadline& deadline) {
         unsolved("no first integral of the kinetic-energy PDE is linear in " + fname);
       } else {
         const symbol C = out.pfaffian.matching.model.spec.symbols.internal_symbol("C");  // C_1 if C is taken
+        // (the table is this stage's own copy of the spec's)
         ex fam = GiNaC::normal((C - family->second) / family->first);
         kin.family = fname + " = " + expr::print(fam) + " (" + C.get_name() + " constant)";
         // f and its derivatives replaced by `value` (in the KE conditions and M_d).
@@ -337,8 +326,8 @@ void solve_mechanical(Solution& out, const Deadline& deadline) {
           unsolved("no constant C in the family gives a nonsingular, positive definite M_d");
         } else {
           kin.status = Status::solved;
-          first_constant = substitution(GiNaC::normal(fam.subs(C == kin.candidates.front())));
-          first_value = GiNaC::normal(fam.subs(C == kin.candidates.front()));
+          out.first_value = GiNaC::normal(fam.subs(C == kin.candidates.front()));
+          out.first_constant = substitution(out.first_value);
           // The family itself, C kept symbolic: the potential-energy PDE is solved once for every
           // admissible constant, and the control stage chooses among them (solution::instantiate).
           GiNaC::exmap sym = substitution(fam);
@@ -351,8 +340,8 @@ void solve_mechanical(Solution& out, const Deadline& deadline) {
                                      C.get_name(), constants_text(kin.candidates),
                                      m0.equilibrium.empty() ? "" : " and positive definite at x*");
           } else {
-            solved = *first_constant;
-            kin.solution = first_value;
+            solved = *out.first_constant;
+            kin.solution = out.first_value;
             kin.choice = first_choice(C.get_name(), kin.candidates.front(), !m0.equilibrium.empty());
           }
         }
@@ -362,25 +351,21 @@ void solve_mechanical(Solution& out, const Deadline& deadline) {
     }
   }
 
-  if (kin.status != Status::solved) {
-    out.kinetic = kin;
-    Solved s;
-    s.status = Status::unsolved;
-    s.reason = "kinetic-energy matching: " + kin.reason;
-    s.unknown = out.pfaffian.matching.unknown;
-    s.variables = m0.coordinates;
-    out.solutions.push_back(s);
-    return;
-  }
-  // The model with the solved M_d, and its potential-energy PDE.
+}
+
+// The potential-energy stage's work (see solve_potential): M_d and J_2 from the kinetic stage,
+// and the potential-energy PDE with that M_d.
+void potential_stage(Solution& out, const KineticStage& k, const Deadline& deadline) {
+  const model::Model& m0 = k.pfaffian.matching.model;
+  Kinetic& kin = *out.kinetic;
   auto potential = [&](const GiNaC::exmap& solved_map) {
     model::Model m1 = m0;
     m1.M_d = subs_matrix(m0.M_d, solved_map);
     m1.Md_Minv = subs_matrix(m0.Md_Minv, solved_map);
     kin.M_d = m1.M_d;
     kin.M_d_positive = md_positive(m1.M_d, m1);
-    kin.J_2 = matching::solve_J2(km, solved_map);
-    kin.verified = kin.J_2 && matching::kinetic_holds(km, solved_map, *kin.J_2);
+    kin.J_2 = matching::solve_J2(k.matching, solved_map);
+    kin.verified = kin.J_2 && matching::kinetic_holds(k.matching, solved_map, *kin.J_2);
     out.pfaffian = pfaffian::derive_pfaffian(matching::derive_matching(m1));
     std::vector<const matching::Pde*> ptrs;
     for (const auto& e : out.pfaffian.matching.pdes) ptrs.push_back(&e);
@@ -388,22 +373,73 @@ void solve_mechanical(Solution& out, const Deadline& deadline) {
     if (!ptrs.empty())
       out.solutions.push_back(solve_one(ptrs, deadline, out.pfaffian.systems, m1.parameter_values));
   };
-  potential(solved);
+  potential(k.solved);
   // With C symbolic, the matching or the potential-energy PDE may not go through where a
   // number would: then the first admissible constant, as a number.
   const bool family_solved = kin.verified && !out.solutions.empty() && out.solutions.back().status == Status::solved;
-  if (kin.constant && !family_solved && first_constant) {
+  if (kin.constant && !family_solved && k.first_constant) {
     kin.choice = first_choice(kin.constant->get_name(), kin.candidates.front(), !m0.equilibrium.empty());
     kin.constant.reset();
     kin.candidates.resize(1);
-    kin.solution = first_value;
-    potential(*first_constant);
+    kin.solution = k.first_value;
+    potential(*k.first_constant);
   }
   if (!kin.verified) {
     kin.status = Status::unsolved;
     kin.reason = "the kinetic-energy matching did not verify with the solved M_d and J_2";
   }
-  out.kinetic = kin;
+}
+
+}  // namespace
+
+KineticStage solve_kinetic(const pfaffian::Pfaffian& p, const Deadline& deadline) {
+  const auto t0 = std::chrono::steady_clock::now();
+  KineticStage out{p, matching::kinetic_matching(p.matching.model), {}, {}, std::nullopt, 0, 0};
+  try {
+    expr::cas_attempt([&] { kinetic_stage(out, deadline); },
+                      [&](const std::exception& e) {
+                        out.kinetic.status = Status::unsolved;
+                        out.kinetic.reason = gave_up_reason(e);
+                      });
+  } catch (const Timeout&) {
+    out.kinetic.status = Status::unsolved;
+    out.kinetic.reason = "time limit reached";
+    out.kinetic.timed_out = true;
+  }
+  out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+Solution solve_potential(const KineticStage& k, const Deadline& deadline) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Solution out{k.pfaffian, {}, k.kinetic, 0};
+  auto failed = [&](Status status, const std::string& reason, bool timed_out) {
+    out.solutions.clear();
+    Solved s;
+    s.status = status;
+    s.reason = reason;
+    s.timed_out = timed_out;
+    s.unknown = out.pfaffian.matching.unknown;
+    s.variables = k.pfaffian.matching.model.coordinates;
+    if (status == Status::incompatible && !k.kinetic.conditions.empty()) s.obstruction = k.kinetic.conditions[0];
+    out.solutions.push_back(s);
+  };
+  if (k.kinetic.status == Status::incompatible) {
+    failed(Status::incompatible, k.kinetic.reason, false);
+  } else if (k.kinetic.status != Status::solved) {
+    failed(Status::unsolved, k.kinetic.timed_out ? k.kinetic.reason : "kinetic-energy matching: " + k.kinetic.reason,
+           k.kinetic.timed_out);
+  } else {
+    try {
+      expr::cas_attempt([&] { potential_stage(out, k, deadline); },
+                        [&](const std::exception& e) { failed(Status::unsolved, gave_up_reason(e), false); });
+    } catch (const Timeout&) {
+      failed(Status::unsolved, "time limit reached", true);
+    }
+  }
+  out.milliseconds =
+      k.milliseconds + std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
 }
 
 }  // namespace idapbc::solution

@@ -184,11 +184,6 @@ ex tidy_impl(const ex& phi, const std::vector<symbol>& x) {
   return p;
 }
 
-// A cosmetic step: when GiNaC gives up inside it (its heuristic gcd throws on some term
-// orders), the invariant stays as found.
-ex tidy(const ex& phi, const std::vector<symbol>& x) {
-  return expr::cas_attempt([&] { return tidy_impl(phi, x); }).value_or(phi);
-}
 
 // A denominator that depends only on variables which are invariants themselves (zero
 // coefficients: psi in (x cos psi + y sin psi)/sin psi) is a function of invariants: the
@@ -692,41 +687,26 @@ namespace {
 // nothing): in the closure or the compatibility test. GiNaC's polynomial gcd does so on some
 // inputs and term orders ("heur_gcd: not an integer polynomial"); the honest answer is
 // "unsolved", not an internal error.
+}  // namespace
+
+// A cosmetic step: when GiNaC gives up inside it (its heuristic gcd throws on some term
+// orders), the invariant stays as found.
+ex tidy(const ex& phi, const std::vector<symbol>& x) {
+  return expr::cas_attempt([&] { return tidy_impl(phi, x); }).value_or(phi);
+}
+
 std::string gave_up_reason(const std::exception& e) {
   return std::string("the computer algebra gave up (GiNaC: ") + e.what() + ")";
 }
 
-}  // namespace
-
 Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline) {
+  if (p.matching.model.spec.kind == spec::Kind::mechanical && p.matching.model.kinetic_shaping)
+    return solve_potential(solve_kinetic(p, deadline), deadline);
   auto t0 = std::chrono::steady_clock::now();
   Solution out{p, {}, std::nullopt, 0};
   std::vector<const matching::Pde*> pdes;
   for (const auto& e : p.matching.pdes) pdes.push_back(&e);
-  if (p.matching.model.spec.kind == spec::Kind::mechanical && p.matching.model.kinetic_shaping) {
-    auto failed = [&](const std::string& reason, bool timed_out) {
-      out.solutions.clear();
-      Solved s;
-      s.status = Status::unsolved;
-      s.reason = reason;
-      s.timed_out = timed_out;
-      out.solutions.push_back(s);
-    };
-    try {
-      expr::cas_attempt([&] { solve_mechanical(out, deadline); },
-                        [&](const std::exception& e) { failed(gave_up_reason(e), false); });
-    } catch (const Timeout&) {
-      // out.kinetic is set once the kinetic-energy stage has ended; before that, the limit
-      // was reached in it.
-      if (!out.kinetic) {
-        out.kinetic = Kinetic{};
-        out.kinetic->status = Status::unsolved;
-        out.kinetic->reason = "time limit reached";
-        out.kinetic->timed_out = true;
-      }
-      failed("time limit reached", true);
-    }
-  } else if (!pdes.empty()) {
+  if (!pdes.empty()) {
     auto failed = [&](const std::string& reason, bool timed_out) {
       Solved s;
       s.unknown = pdes[0]->unknown;

@@ -10,12 +10,13 @@ namespace idapbc::solution {
 Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& deadline,
                  std::vector<pfaffian::System>& systems, const GiNaC::exmap& values = {});
 
-// Kinetic-energy matching solved for the unknowns of M_d, then the
-// potential-energy PDE with the solved M_d. Fills out.kinetic, out.solutions
-// and replaces out.pfaffian by the potential-energy PDE's.
-// A one-constant family of M_d is kept symbolic (Kinetic::constant) when the matching and the
-// potential-energy PDE go through so; else its first admissible constant is taken.
-void solve_mechanical(Solution& out, const Deadline& deadline);
+// An invariant in a tidy form: denominators and constant factors removed, common factors
+// collected, no leading minus (unchanged where GiNaC gives up).
+GiNaC::ex tidy(const GiNaC::ex& phi, const std::vector<GiNaC::symbol>& x);
+
+// "the computer algebra gave up (GiNaC: ...)": the reason given for `unsolved` when GiNaC gives
+// up outside the methods (which then just find nothing).
+std::string gave_up_reason(const std::exception& e);
 
 // M_d positive definite at the equilibrium, at the parameter values (a numeric pre-check for
 // the admissible constants; the controller's certificate is exact); nullopt without x* or a

@@ -21,6 +21,7 @@
 #include "idapbc/core/status.hpp"
 #include "idapbc/expr/print.hpp"
 #include "idapbc/integrals/first_integrals.hpp"
+#include "idapbc/matching/kinetic.hpp"
 #include "idapbc/pfaffian/pfaffian.hpp"
 
 namespace idapbc::solution {
@@ -76,7 +77,29 @@ struct Solution {
   Status status() const;
 };
 
+// The matching PDEs solved and verified. Mechanical specs with M_d (or M_d M^-1) unknown:
+// solve_potential(solve_kinetic(p)), the two stages below.
 Solution solve(const pfaffian::Pfaffian& p, const Deadline& deadline);
+
+// Mechanical specs with M_d unknown, stage 1: the kinetic-energy matching (J_2 eliminated)
+// solved for M_d's unknown function; a one-constant family kept symbolic. The input of stage 2.
+struct KineticStage {
+  pfaffian::Pfaffian pfaffian;     // the spec's, M_d with its unknown
+  matching::Kinetic matching;      // the KE conditions with J_2's parameters
+  Kinetic kinetic;                 // status, conditions, family, admissible constants, reason
+  GiNaC::exmap solved;             // the unknown f(q) and its derivatives -> their solution
+  std::optional<GiNaC::exmap> first_constant;  // the family at its first admissible constant
+  GiNaC::ex first_value;           // f(q) there
+  double milliseconds = 0;
+};
+// A time limit keeps the conditions and what was found (kinetic.timed_out); the computer
+// algebra giving up is `unsolved` with the reason.
+KineticStage solve_kinetic(const pfaffian::Pfaffian& p, const Deadline& deadline);
+
+// Stage 2: M_d and J_2 from the kinetic stage (the matching checked for all p), and the
+// potential-energy PDE with that M_d. A family whose PDE does not go through with its constant
+// symbolic is taken at its first admissible constant.
+Solution solve_potential(const KineticStage& k, const Deadline& deadline);
 
 // The solution with M_d's free family constant set to `value` (kinetic->constant, one of
 // kinetic->candidates): every expression of the family substituted, the PDE solution checked
