@@ -224,11 +224,7 @@ std::optional<Controller> build(const solution::Solution& sol, const Deadline& d
   return c;
 }
 
-std::string values_text(const std::vector<int>& vs) {
-  std::string t;
-  for (int v : vs) t += (t.empty() ? "" : ", ") + std::to_string(v);
-  return t;
-}
+std::string values_text(const std::vector<int>& vs) { return fmt::format("{}", fmt::join(vs, ", ")); }
 
 // M_d's free family constant C: the admissible values in their order, each on an instance of
 // the solution; the first for which x* is assigned, else the first that gives a controller.

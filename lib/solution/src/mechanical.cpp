@@ -61,12 +61,6 @@ namespace {
 // The constants tried for a one-constant family of M_d, in this order.
 constexpr int kFamilyConstants[] = {0, 1, -1, 2, -2, 10, -10};
 
-std::string constants_text(const std::vector<int>& cs) {
-  std::string t;
-  for (int c : cs) t += (t.empty() ? "" : ", ") + std::to_string(c);
-  return t;
-}
-
 std::string first_choice(const std::string& C, int value, bool with_equilibrium) {
   return fmt::format("{} = {}: {}", C, value,
                      with_equilibrium ? "the smallest |C| in {0, 1, -1, 2, -2, 10, -10} with M_d positive definite at the equilibrium"
@@ -337,7 +331,7 @@ void kinetic_stage(KineticStage& out, const Deadline& deadline) {
             kin.constant = C;
             kin.choice = fmt::format("{} free: the admissible constants are {} (M_d nonsingular{}); the "
                                      "control stage chooses one",
-                                     C.get_name(), constants_text(kin.candidates),
+                                     C.get_name(), fmt::join(kin.candidates, ", "),
                                      m0.equilibrium.empty() ? "" : " and positive definite at x*");
           } else {
             solved = *out.first_constant;
