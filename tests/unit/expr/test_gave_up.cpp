@@ -31,8 +31,11 @@ TEST(GaveUp, CatchesTheStandardGiveUps) {
 }
 
 TEST(GaveUp, CatchesWhatGiNaCThrowsAtAPole) {
-  const GiNaC::ex zero = 0;
-  EXPECT_FALSE(expr::cas_attempt([&] { return GiNaC::ex(GiNaC::pow(zero, -1)); }));
+  // numeric division by zero: GiNaC's pole_error. (Not pow(0, -1): GiNaC loses the power it
+  // allocated when its evaluation throws, a leak inside GiNaC that LeakSanitizer reports.)
+  const GiNaC::numeric zero = 0;
+  EXPECT_FALSE(expr::cas_attempt([&] { return GiNaC::ex(GiNaC::numeric(1) / zero); }));
+  EXPECT_FALSE(expr::cas_attempt([&] { return GiNaC::ex(GiNaC::tan(GiNaC::Pi / 2)); }));
   GiNaC::symbol x("x");
   EXPECT_FALSE(expr::cas_attempt([&] { return GiNaC::lsolve(GiNaC::lst{GiNaC::pow(x, 2) == 1}, GiNaC::lst{x}); }));
 }
