@@ -124,7 +124,7 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     if (found(s) && (s.particular || s.implicit))
       e["general"] = solution::general_solution(s);
     if (s.obstruction) e["obstruction"] = to_string(*s.obstruction);
-    e["verified"] = s.verified && found(s);
+    e["verified"] = s.verified;
     if (e["verified"]) e["verified_by"] = name(s.verified_by);
     j["solutions"].push_back(e);
     if (s.obstruction) j["obstruction"] = to_string(*s.obstruction);

@@ -658,9 +658,14 @@ Solved solve_one(const std::vector<const matching::Pde*>& pdes, const Deadline& 
   // 7. Verification of everything returned.
   verify(chk, s);
   // 8. Implicit: no first integral involves u, so no integral surface exists (incompatible).
-  if (no_integral_surface(s, *closure, chk.x)) return s;
-  // 9. The status: solved, partial or unsolved, with the reason.
+  if (no_integral_surface(s, *closure, chk.x)) {
+    s.verified = false;  // nothing is returned as a solution
+    return s;
+  }
+  // 9. The status: solved, partial or unsolved, with the reason. `verified` is a claim about
+  //    what is returned: none when nothing is (unsolved).
   decide_status(s, homogeneous);
+  s.verified = s.verified && (s.status == Status::solved || s.status == Status::partial);
   // 10. The Pfaffian combinations used.
   record_combinations(s, *pdes[0], homogeneous, systems);
   return s;
