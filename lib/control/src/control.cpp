@@ -1,12 +1,19 @@
 // H_d and the feedback law (see control.hpp).
 #include "idapbc/control/control.hpp"
 
+#include "conditions.hpp"
 #include "definite.hpp"
+#include "dense.hpp"
 #include "equilibrium.hpp"
+#include "tune.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/print.hpp"
 #include "idapbc/matching/matching.hpp"
 
 namespace idapbc::control {
@@ -171,28 +178,95 @@ bool kinetic_positive(const matrix& Md, const model::Model& m) {
   return detail::positive_definite(a, m.parameter_values).verdict == detail::Definite::positive;
 }
 
-std::optional<Controller> build(const solution::Solution& sol, const Deadline& deadline) {
+// What the controller of a complete solution is built from.
+struct Setup {
+  const model::Model& m;
+  bool mech;
+  const solution::Solved& s;
+  std::optional<Mechanics> k;
+  detail::Shaping shaping;
+  const GiNaC::matrix* Md() const { return k ? &k->Md : nullptr; }
+};
+
+std::optional<Setup> setup(const solution::Solution& sol) {
   const model::Model& m = sol.pfaffian.matching.model;
   const bool mech = m.spec.kind == spec::Kind::mechanical;
   if (sol.solutions.empty()) return std::nullopt;
   if (mech && sol.kinetic && (sol.kinetic->status != Status::solved || !sol.kinetic->verified)) return std::nullopt;
   const solution::Solved& s = mech ? sol.solutions.back() : sol.solutions[0];
   if (!complete(s)) return std::nullopt;
-
   std::optional<Mechanics> k;
   if (mech) k = mechanics(sol);
+  detail::Shaping shaping{m.coordinates, mech ? *s.particular : m.H + *s.particular, invariants_of(s),
+                          m.equilibrium, m.parameter_values};
+  return Setup{m, mech, s, std::move(k), std::move(shaping)};
+}
+
+bool has_symbol(const matrix& M, const ex& p) {
+  for (unsigned i = 0; i < M.rows(); ++i)
+    for (unsigned j = 0; j < M.cols(); ++j)
+      if (M(i, j).has(p)) return true;
+  return false;
+}
+
+// The constants of the design, in the spec's order: the parameters of J_d and R_d (PCH), M_d
+// and M_d M^-1 (mechanical) or x* that the plant (H, J, R, g or M, V, G) does not use, and
+// `also` (the tuned ones, the family constant). The conditions of assignability are stated in
+// them, every other parameter at its value; when the design has none, in every parameter.
+std::vector<GiNaC::symbol> design_constants(const Setup& u, const std::vector<GiNaC::symbol>& also) {
+  std::vector<GiNaC::symbol> out;
+  auto listed = [&](const GiNaC::symbol& p) {
+    for (const auto& a : also)
+      if (a.is_equal(p)) return true;
+    return false;
+  };
+  for (const auto& par : u.m.spec.parameters) {
+    const GiNaC::symbol& p = par.symbol;
+    bool in = listed(p);
+    if (u.mech) in = in || has_symbol(u.k->Md, p) || has_symbol(u.m.Md_Minv, p);
+    else in = in || has_symbol(u.m.J_d, p) || has_symbol(u.m.R_d, p);
+    for (const auto& [x, v] : u.m.equilibrium) in = in || v.has(p);
+    const bool plant = u.mech ? u.m.V.has(p) || has_symbol(u.m.M, p) || has_symbol(u.m.G, p)
+                              : u.m.H.has(p) || has_symbol(u.m.J, p) || has_symbol(u.m.R, p) || has_symbol(u.m.g, p);
+    if (listed(p) || (in && !plant)) out.push_back(p);
+  }
+  for (const auto& a : also)  // a family constant is not a spec parameter
+    if (std::none_of(out.begin(), out.end(), [&](const GiNaC::symbol& p) { return p.is_equal(a); })) out.push_back(a);
+  if (out.empty())
+    for (const auto& par : u.m.spec.parameters) out.push_back(par.symbol);
+  return out;
+}
+
+// When x* is not assignable: the conditions on the design's constants ("what to change").
+void explain(Equilibrium& eq, const Setup& u, const std::vector<GiNaC::symbol>& also, const Deadline& deadline) {
+  if (eq.assignable || !eq.given || eq.user_Phi) return;
+  auto a = detail::analyse(u.shaping, u.Md(), design_constants(u, also), u.m.spec.positive, deadline);
+  eq.conditions = std::move(a.conditions);
+  if (!a.proof.empty() && eq.reason.find("proved") == std::string::npos) {
+    eq.proved = true;
+    eq.reason += "; proved: " + a.proof;
+  }
+}
+
+std::optional<Controller> build(const solution::Solution& sol, const Deadline& deadline,
+                                const std::vector<GiNaC::symbol>& also = {}) {
+  auto ready = setup(sol);
+  if (!ready) return std::nullopt;
+  const Setup& u = *ready;
+  const model::Model& m = u.m;
+  const bool mech = u.mech;
+  const solution::Solved& s = u.s;
   auto law = [&](const ex& phi) {
-    return mech ? mechanical_law(m, *k, phi + *s.particular, deadline) : pch_law(m, phi + *s.particular, deadline);
+    return mech ? mechanical_law(m, *u.k, phi + *s.particular, deadline) : pch_law(m, phi + *s.particular, deadline);
   };
   Controller c;
   c.general = law(symbolic_phi(s));
 
-  detail::Shaping shaping{m.coordinates, mech ? *s.particular : m.H + *s.particular, invariants_of(s),
-                          m.equilibrium, m.parameter_values};
+  const detail::Shaping& shaping = u.shaping;
   c.equilibrium = detail::choose_phi(shaping, m.spec, deadline);
   Equilibrium& eq = c.equilibrium;
   // Mechanical: the Hessian of H_d in p at (q*, 0) is M_d(q*)^-1, which no Phi shapes.
-  if (mech && eq.given && !kinetic_positive(k->Md, m)) {
+  if (mech && eq.given && !kinetic_positive(u.k->Md, m)) {
     eq.assignable = false;
     eq.reason = "M_d(q*) is not positive definite: the kinetic energy p' M_d^-1 p / 2 has no minimum "
                 "at p = 0, and no Phi can change that";
@@ -205,7 +279,10 @@ std::optional<Controller> build(const solution::Solution& sol, const Deadline& d
       eq.coordinates.push_back(p);
       eq.point[p] = 0;
     }
-  if (!eq.assignable) return c;
+  if (!eq.assignable) {
+    explain(eq, u, also, deadline);
+    return c;
+  }
   Law chosen = law(detail::phi_of_x(eq, shaping.invariants));
   detail::check_minimum(eq, chosen.H_d, eq.coordinates, eq.point, m.parameter_values, deadline);
   if (eq.assignable && !chosen.closed_loop_verified) {
@@ -224,41 +301,158 @@ std::optional<Controller> build(const solution::Solution& sol, const Deadline& d
   return c;
 }
 
-std::string values_text(const std::vector<int>& vs) { return fmt::format("{}", fmt::join(vs, ", ")); }
+using Values = std::vector<std::pair<GiNaC::symbol, GiNaC::numeric>>;
 
-// M_d's free family constant C: the admissible values in their order, each on an instance of
-// the solution; the first for which x* is assigned, else the first that gives a controller.
-std::optional<Controller> choose_constant(const solution::Solution& s, const Deadline& deadline) {
-  const std::string C = s.kinetic->constant->get_name();
-  const std::string all = values_text(s.kinetic->candidates);
-  const bool with_equilibrium = !s.pfaffian.matching.model.equilibrium.empty();
-  std::optional<Controller> first;
-  std::vector<int> tried;  // values with a controller but x* not assigned
-  for (int value : s.kinetic->candidates) {
-    deadline.check();
-    auto instance = solution::instantiate(s, value);
-    if (!instance) continue;  // degenerate at this value
-    auto c = build(*instance, deadline);
-    if (!c) continue;
-    c->solution = std::move(instance);
-    std::string& choice = c->solution->kinetic->choice;
-    if (!with_equilibrium) {
-      choice = fmt::format("{} = {}: the first admissible constant ({}); no equilibrium given", C, value, all);
-      return c;
+// The solution with the design's constants at `values`: M_d's family constant substituted in
+// every expression (solution::instantiate), every value recorded as the parameter's (the checks,
+// the generated code and the simulation use them; the symbolic results keep the names).
+std::optional<solution::Solution> with_values(const solution::Solution& s, const Values& values) {
+  std::optional<solution::Solution> out = s;
+  for (const auto& [sym, v] : values)
+    if (s.kinetic && s.kinetic->constant && s.kinetic->constant->is_equal(sym)) {
+      out = solution::instantiate(s, v);
+      if (!out) return std::nullopt;
     }
-    if (c->chosen) {
-      choice = fmt::format("{} = {}: the first admissible constant ({}) for which x* is a strict minimum of H_d{}",
-                           C, value, all, tried.empty() ? "" : " (not so with " + C + " = " + values_text(tried) + ")");
-      return c;
-    }
-    tried.push_back(value);
-    if (!first) first = std::move(c);
+  model::Model& m = out->pfaffian.matching.model;
+  for (const auto& [sym, v] : values) {
+    for (auto& par : m.spec.parameters)
+      if (par.symbol.is_equal(sym)) {
+        par.value = v;
+        m.parameter_values[sym] = v;
+      }
   }
-  if (first)
-    first->solution->kinetic->choice =
-        fmt::format("{} = {}: the first admissible constant ({}); x* is a strict minimum of H_d with none of {}", C,
-                    tried.front(), all, values_text(tried));
-  return first;
+  // What the kinetic stage said of M_d(q*) at the written values, said again at these.
+  if (out->kinetic && out->kinetic->M_d && !m.equilibrium.empty())
+    out->kinetic->M_d_positive = kinetic_positive(*out->kinetic->M_d, m);
+  return out;
+}
+
+std::string range_text(const detail::Range& r) {
+  return r.lo == r.hi ? fmt::format("{} = {:g}", r.symbol.get_name(), r.lo)
+                      : fmt::format("{} in [{:g}, {:g}]", r.symbol.get_name(), r.lo, r.hi);
+}
+
+// The design search: the parameters under design.tune in their boxes and M_d's family constant
+// (its admissible values in turn, or its box when it is tuned), the best-conditioned choice for
+// which some Phi makes x* a strict minimum (landscape.hpp, tune.hpp); that choice is then
+// certified like any spec (build). When none is found, x* is reported at the written values
+// (the family constant at its first admissible value), with a proof that none exists where the
+// symbolic conditions give one.
+std::optional<Controller> design(const solution::Solution& s, const Deadline& deadline) {
+  const model::Model& m = s.pfaffian.matching.model;
+  const std::optional<GiNaC::symbol> C = s.kinetic ? s.kinetic->constant : std::nullopt;
+  std::vector<detail::Range> ranges;
+  std::vector<GiNaC::symbol> free;
+  bool C_tuned = false;
+  for (const auto& t : m.spec.tune) {
+    detail::Range r{t.symbol, t.lo.to_double(), t.hi.to_double(), std::nullopt};
+    if (auto it = m.parameter_values.find(t.symbol); it != m.parameter_values.end())
+      if (auto v = expr::evaluate(it->second, {}); v && r.lo <= *v && *v <= r.hi) r.start = *v;
+    if (C && C->is_equal(t.symbol)) C_tuned = true;
+    ranges.push_back(r);
+    free.push_back(t.symbol);
+  }
+  std::vector<GiNaC::numeric> discrete;  // the family constant's admissible values
+  if (C && !C_tuned) {
+    discrete = s.kinetic->candidates;
+    free.push_back(*C);
+  }
+  if (free.empty()) return build(s, deadline);
+  // The written values (a tuned parameter without one: its box's midpoint), the family constant
+  // at its first admissible value: where x* is reported when nothing better is found.
+  Values written;
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    auto it = m.parameter_values.find(ranges[i].symbol);
+    const bool has = it != m.parameter_values.end() && GiNaC::is_a<GiNaC::numeric>(it->second);
+    written.push_back({ranges[i].symbol, has ? GiNaC::ex_to<GiNaC::numeric>(it->second)
+                                             : detail::decimal((ranges[i].lo + ranges[i].hi) / 2, 6)});
+  }
+  if (!discrete.empty()) written.push_back({*C, discrete.front()});
+  auto at = [&](const Values& values) -> std::optional<Controller> {
+    auto instance = with_values(s, values);
+    if (!instance) return std::nullopt;
+    auto c = build(*instance, deadline, free);
+    if (c) c->solution = std::move(instance);
+    return c;
+  };
+  auto ready = setup(s);
+  if (m.equilibrium.empty() || !ready) return at(written);  // nothing to search for
+
+  std::optional<detail::Landscape> landscape;
+  try {
+    landscape.emplace(ready->shaping, ready->Md(), free, deadline);
+  } catch (const std::invalid_argument&) {  // a parameter without a value: no numbers to search
+    return at(written);
+  }
+  detail::Search best;
+  std::size_t evaluations = 0;
+  std::string searched;
+  const std::size_t runs = discrete.empty() ? 1 : discrete.size();
+  for (std::size_t i = 0; i < runs; ++i) {
+    std::vector<detail::Range> box = ranges;
+    if (!discrete.empty()) {
+      const double v = discrete[i].to_double();
+      box.push_back({*C, v, v, v});
+    }
+    detail::Search r = detail::search(*landscape, box, deadline);
+    evaluations += r.evaluations;
+    if (r.found && !discrete.empty()) r.values.back() = discrete[i];  // exactly the admissible value
+    if (r.found && (!best.found || r.margin > best.margin)) best = r;
+    if (i == 0) {
+      std::vector<std::string> parts;
+      for (const auto& b : ranges) parts.push_back(range_text(b));
+      if (!discrete.empty()) parts.push_back(fmt::format("{} in {{{}}}", C->get_name(), expr::print_numbers(discrete)));
+      searched = fmt::format("{}", fmt::join(parts, ", "));
+    }
+  }
+  const std::string method_base = fmt::format(
+      "{}: a grid ({} points per run, {} run{}), compass refinement from the best 4, values rounded to the fewest "
+      "digits keeping 90% of the margin; {} evaluations of the restricted Hessian",
+      searched, best.grid ? best.grid : 0, runs, runs == 1 ? "" : "s", evaluations);
+  if (best.found) {
+    Values chosen;
+    for (std::size_t i = 0; i < free.size(); ++i) chosen.push_back({free[i], best.values[i]});
+    auto c = at(chosen);
+    if (c) {
+      c->design_choice = DesignChoice{chosen, best.margin, method_base};
+      c->equilibrium.margin = best.margin;
+      if (C && c->solution && c->solution->kinetic)
+        c->solution->kinetic->choice = fmt::format(
+            "{} = {}: chosen by the design search with the largest margin ({:.4g}) for which x* is a strict minimum of H_d",
+            C->get_name(), expr::print(chosen.back().second), best.margin);
+      if (!c->chosen && c->equilibrium.reason.find("certif") == std::string::npos)
+        c->equilibrium.reason = "the design search's choice did not certify: " + c->equilibrium.reason;
+      return c;
+    }
+  }
+  // None found: report x* at the written values, with the proof that none exists if there is one.
+  auto c = at(written);
+  if (!c || c->chosen) return c;  // certified at the written values after all
+  Equilibrium& eq = c->equilibrium;
+  const std::size_t cut = eq.reason.find("; proved: ");
+  const std::string why = cut == std::string::npos ? eq.reason : eq.reason.substr(0, cut);
+  // A proof in the design's constants (explain, in build) holds for the searched ones too;
+  // else one in the searched constants alone, M_d's family constant symbolic.
+  std::string proof = cut == std::string::npos ? "" : eq.reason.substr(cut + 10);
+  if (proof.empty()) proof = detail::analyse(ready->shaping, ready->Md(), free, m.spec.positive, deadline).proof;
+  if (!proof.empty()) {
+    eq.proved = true;
+    eq.reason = fmt::format("no value of {} makes x* a strict minimum of H_d, proved: {}", searched, proof);
+  } else {
+    eq.proved = false;
+    eq.reason = fmt::format("no value of {} found that makes x* a strict minimum of H_d (searched, not proved: {} "
+                            "evaluations{}); at the written values: {}",
+                            searched, evaluations,
+                            best.best ? fmt::format(", best margin {:.4g}{}", best.best_margin,
+                                                    best.best_gradient ? "" : ", grad H_d(x*) not zero there")
+                                      : "",
+                            why);
+  }
+  if (C && c->solution && c->solution->kinetic)
+    c->solution->kinetic->choice = fmt::format("{} = {}: the first admissible constant; with no value searched is x* "
+                                               "a strict minimum of H_d",
+                                               C->get_name(), expr::print(written.back().second));
+  return c;
 }
 
 }  // namespace
@@ -266,8 +460,7 @@ std::optional<Controller> choose_constant(const solution::Solution& s, const Dea
 std::optional<Controller> build_controller(const solution::Solution& s, const Deadline& deadline) {
   try {
     if (s.pfaffian.matching.model.spec.kind == spec::Kind::pde) return std::nullopt;
-    if (s.kinetic && s.kinetic->constant) return choose_constant(s, deadline);
-    return build(s, deadline);
+    return design(s, deadline);
   } catch (const UserError&) {
     throw;
   } catch (const Timeout&) {

@@ -2,6 +2,7 @@
 #include "equilibrium.hpp"
 
 #include "definite.hpp"
+#include "dense.hpp"
 
 #include <fmt/format.h>
 
@@ -22,7 +23,6 @@ namespace idapbc::control::detail {
 namespace {
 
 using GiNaC::ex;
-using Dense = std::vector<std::vector<double>>;
 
 // e at the point; a division by zero there (GiNaC throws a pole_error) is reported as the
 // expression being singular at the equilibrium.
@@ -59,69 +59,8 @@ GiNaC::exmap merged(const GiNaC::exmap& a, const GiNaC::exmap& b) {
   return m;
 }
 
-// Every entry as a number at the parameter values, or nullopt.
-std::optional<Dense> numeric(const std::vector<std::vector<ex>>& m, const GiNaC::exmap& values) {
-  Dense d(m.size());
-  for (std::size_t i = 0; i < m.size(); ++i)
-    for (const ex& e : m[i]) {
-      auto v = expr::evaluate(e, values);
-      if (!v || !std::isfinite(*v)) return std::nullopt;
-      d[i].push_back(*v);
-    }
-  return d;
-}
-
-double scale_of(const Dense& m) {
-  double s = 1;
-  for (const auto& r : m)
-    for (double v : r) s = std::max(s, std::abs(v));
-  return s;
-}
-
 bool positive(const std::vector<double>& eig, double scale) {
   return !eig.empty() && eig.front() > 1e-9 * scale;
-}
-
-double dot(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-  return s;
-}
-
-// An orthonormal basis of the kernel of `rows` (k x n), by Gram-Schmidt.
-std::vector<std::vector<double>> kernel(const Dense& rows, std::size_t n) {
-  std::vector<std::vector<double>> range, ker;
-  const double tol = 1e-9 * scale_of(rows);
-  auto reduce = [](std::vector<double> v, const std::vector<std::vector<double>>& basis) {
-    for (const auto& b : basis) {
-      double c = dot(v, b);
-      for (std::size_t i = 0; i < v.size(); ++i) v[i] -= c * b[i];
-    }
-    return v;
-  };
-  auto add = [](std::vector<double> v, std::vector<std::vector<double>>& to, double tol) {
-    double norm = std::sqrt(dot(v, v));
-    if (norm <= tol) return false;
-    for (double& x : v) x /= norm;
-    to.push_back(std::move(v));
-    return true;
-  };
-  for (const auto& r : rows) add(reduce(r, range), range, tol);
-  for (std::size_t i = 0; i < n && range.size() + ker.size() < n; ++i) {
-    std::vector<double> e(n, 0.0);
-    e[i] = 1;
-    add(reduce(reduce(e, range), ker), ker, 1e-9);
-  }
-  return ker;
-}
-
-std::vector<std::vector<ex>> hessian(const ex& f, const std::vector<GiNaC::symbol>& x) {
-  std::vector<std::vector<ex>> h(x.size(), std::vector<ex>(x.size()));
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    ex fi = f.diff(x[i]);
-    for (std::size_t j = i; j < x.size(); ++j) h[i][j] = h[j][i] = fi.diff(x[j]);
-  }
-  return h;
 }
 
 std::string names_of(const std::vector<GiNaC::symbol>& xi) {
@@ -268,15 +207,8 @@ Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline&
     return eq;
   }
   auto Z = kernel(*J, n);
-  Dense R(Z.size(), std::vector<double>(Z.size()));
-  for (std::size_t p = 0; p < Z.size(); ++p)
-    for (std::size_t q = 0; q < Z.size(); ++q) {
-      double v = 0;
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = 0; j < n; ++j) v += Z[p][i] * (*B)[i][j] * Z[q][j];
-      R[p][q] = v;
-    }
-  eq.restricted_hessian = R;
+  eq.restricted_hessian = restrict_to(*B, Z);
+  const Dense& R = eq.restricted_hessian;
   eq.restricted_eigenvalues = model::eigenvalues(R);
   const double scale = scale_of(*B);
   if (!Z.empty() && !positive(eq.restricted_eigenvalues, scale)) {
@@ -294,9 +226,13 @@ Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline&
   // the best ratio, the one nearest 1 (the smaller on a tie). The invariants' gradients at x*
   // set the scale: a fixed kappa = 1, 10, ... gave nearly singular minima when they are small
   // (1e-4) and needlessly stiff ones when they are large.
+  if (spec.kappa) {  // the user's: checked like any other choice (check_minimum)
+    eq.kappa = *spec.kappa;
+    eq.kappa_given = true;
+  }
   std::vector<std::pair<int, double>> ratios;  // e, ratio (positive definite ones only)
   double best_ratio = 0;
-  for (int e = -12; e <= 12; ++e) {
+  for (int e = -12; e <= 12 && !eq.kappa_given; ++e) {
     const double kappa = std::pow(10.0, e);
     Dense C = *B;
     for (std::size_t i = 0; i < n; ++i)
@@ -310,7 +246,7 @@ Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline&
   std::optional<int> chosen;
   for (const auto& [e, ratio] : ratios)
     if (ratio >= best_ratio / 2 && (!chosen || std::abs(e) < std::abs(*chosen))) chosen = e;
-  if (chosen) eq.kappa = GiNaC::pow(10, *chosen);
+  if (chosen && !eq.kappa_given) eq.kappa = GiNaC::pow(10, *chosen);
   if (!eq.kappa) {
     eq.reason = "no gain 1e-12 <= kappa <= 1e12 makes the Hessian of H_d at x* positive definite";
     return eq;
@@ -363,8 +299,9 @@ void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC
     if (e.eigenvalues.empty())
       e.reason = "the Hessian at x* has no numeric value (give every parameter a value)";
     else if (d.verdict == Definite::not_positive)
-      e.reason = fmt::format("the Hessian of H_d at x* is not positive definite (eigenvalue {:.6g})",
-                             e.eigenvalues.front());
+      e.reason = fmt::format("the Hessian of H_d at x* is not positive definite (eigenvalue {:.6g}){}",
+                             e.eigenvalues.front(),
+                             e.kappa_given ? " with design.kappa = " + expr::print(*e.kappa) + "; a larger kappa may make it so" : "");
     else
       e.reason = fmt::format(
           "the Hessian of H_d at x* is singular up to rounding (smallest eigenvalue {:.6g}): "

@@ -1,4 +1,5 @@
 // Output of the solve stage: JSON (SPEC.md), text, LaTeX.
+#include <algorithm>
 #include <fmt/format.h>
 
 #include <sstream>
@@ -40,6 +41,23 @@ nlohmann::json numbers(const std::vector<double>& v) {
   return a;
 }
 
+// A chosen constant for people: a decimal when it is one exactly (-1.4, not -(7/5)), else as the
+// input syntax writes it.
+std::string value_text(const GiNaC::numeric& v) {
+  if (!v.is_rational() || v.is_integer()) return to_string(v);
+  GiNaC::numeric d = v.denom();
+  int twos = 0, fives = 0;
+  while (GiNaC::irem(d, 2).is_zero()) d = d / 2, ++twos;
+  while (GiNaC::irem(d, 5).is_zero()) d = d / 5, ++fives;
+  if (!d.is_equal(1)) return to_string(v);
+  const int places = std::max(twos, fives);
+  const GiNaC::numeric scaled = GiNaC::abs(v) * GiNaC::numeric(10).power(places);
+  std::string digits = to_string(scaled);
+  if (digits.size() <= static_cast<std::size_t>(places)) digits.insert(0, places + 1 - digits.size(), '0');
+  digits.insert(digits.size() - places, ".");
+  return (v.is_negative() ? "-" : "") + digits;
+}
+
 nlohmann::json equilibrium_json(const control::Equilibrium& e) {
   nlohmann::json j;
   j["assignable"] = e.assignable;
@@ -71,6 +89,20 @@ nlohmann::json equilibrium_json(const control::Equilibrium& e) {
   if (e.grad_zero && *e.grad_zero) j["grad_zero_verified_by"] = name(e.grad_verified_by);
   j["hessian_positive"] = e.hessian_positive ? nlohmann::json(*e.hessian_positive) : nlohmann::json(nullptr);
   if (!e.eigenvalues.empty()) j["hessian_eigenvalues"] = numbers(e.eigenvalues);
+  if (e.margin) j["margin"] = *e.margin;
+  if (e.kappa_given) j["kappa_source"] = "spec";
+  if (!e.assignable) j["proved"] = e.proved;
+  if (!e.conditions.empty()) {
+    j["conditions"] = nlohmann::json::array();
+    for (const auto& c : e.conditions) {
+      nlohmann::json cj{{"expression", to_string(c.expression)},
+                        {"relation", c.relation == control::Condition::Relation::zero ? "=" : ">"},
+                        {"what", c.what}};
+      if (!c.bound.empty()) cj["bound"] = c.bound;
+      cj["holds"] = c.holds ? nlohmann::json(*c.holds) : nlohmann::json(nullptr);
+      j["conditions"].push_back(cj);
+    }
+  }
   if (!e.restricted_hessian.empty()) {
     nlohmann::json r = nlohmann::json::array();
     for (const auto& row : e.restricted_hessian) r.push_back(numbers(row));
@@ -155,7 +187,11 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     if (k.solution) kj["solution"] = to_string(*k.solution);
     if (!k.choice.empty()) kj["choice"] = k.choice;
     if (k.constant) kj["constant"] = k.constant->get_name();  // still free (no controller stage)
-    if (!k.candidates.empty()) kj["admissible_constants"] = k.candidates;
+    if (!k.candidates.empty()) {
+      kj["admissible_constants"] = nlohmann::json::array();
+      for (const auto& v : k.candidates)
+        kj["admissible_constants"].push_back(v.is_integer() ? nlohmann::json(v.to_long()) : nlohmann::json(to_string(v)));
+    }
     if (k.M_d) j["M_d"] = matrix_json(*k.M_d);
     if (k.J_2) j["J_2"] = matrix_json(*k.J_2);
     if (k.M_d_positive) kj["M_d_positive_at_equilibrium"] = *k.M_d_positive;
@@ -179,6 +215,15 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     for (const auto& u : c->general.u) cj["u_general"].push_back(to_string(u));
     j["controller"] = cj;
     j["equilibrium"] = equilibrium_json(c->equilibrium);
+  }
+  if (c && c->design_choice) {
+    const auto& d = *c->design_choice;
+    nlohmann::json v = nlohmann::json::object(), x = nlohmann::json::object();
+    for (const auto& [sym, val] : d.values) {
+      v[sym.get_name()] = val.to_double();
+      x[sym.get_name()] = value_text(val);
+    }
+    j["design_choice"] = {{"values", v}, {"exact", x}, {"margin", d.margin}, {"method", d.method}};
   }
   const auto& ex = model.spec.expect;
   if (ex.status || ex.invariants || ex.assignable) {
@@ -259,16 +304,27 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
   if (c && !c->general.u.empty()) {
     const auto& e = c->equilibrium;
     const control::Law& law = c->law();
+    if (c->design_choice) {
+      os << "design choice:";
+      for (const auto& [sym, val] : c->design_choice->values) os << " " << sym.get_name() << " = " << value_text(val);
+      os << fmt::format("  [margin {:.4g}; {}]\n", c->design_choice->margin, c->design_choice->method);
+    }
     if (c->chosen && e.Phi)
       os << "Phi = " << to_string(*e.Phi)
-         << (e.user_Phi ? "    [from the spec]\n"
-                        : "    [chosen: kappa = " + to_string(*e.kappa) + ", a power of ten by the conditioning of the Hessian]\n");
+         << (e.user_Phi     ? "    [from the spec]\n"
+             : e.kappa_given ? "    [chosen: kappa = " + to_string(*e.kappa) + " from design.kappa]\n"
+                             : "    [chosen: kappa = " + to_string(*e.kappa) + ", a power of ten by the conditioning of the Hessian]\n");
     os << "H_d = " << to_string(law.H_d) << "\n";
     for (std::size_t i = 0; i < law.u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(law.u[i]) << "\n";
     os << "closed loop = target: " << yes_by(law.closed_loop_verified, law.verified_by) << "\n";
     os << "equilibrium: " << (e.assignable ? "assigned" : "not assigned");
     if (!e.reason.empty()) os << " (" << e.reason << ")";
     os << "\n";
+    for (const auto& k : e.conditions)
+      os << "  condition: " << to_string(k.expression)
+         << (k.relation == control::Condition::Relation::zero ? " = 0" : " > 0")
+         << (k.bound.empty() ? "" : ", i.e. " + k.bound) << "  [" << k.what
+         << (k.holds ? (*k.holds ? "; holds" : "; fails") + std::string(" at the spec's values") : "") << "]\n";
     if (e.grad_zero) os << "  grad H_d(x*) = 0: " << yes_by(*e.grad_zero, e.grad_verified_by) << "\n";
     if (!e.eigenvalues.empty()) {
       os << "  Hessian eigenvalues at x*:";
@@ -311,12 +367,24 @@ std::string solution_latex(const solution::Solution& sol, bool standalone,
     const control::Law& law = c->law();
     std::vector<std::string> lines;
     if (c->chosen && c->equilibrium.Phi) lines.push_back("  \\Phi &= " + to_latex(*c->equilibrium.Phi));
+    if (c->design_choice)
+      for (const auto& [sym, val] : c->design_choice->values)
+        lines.push_back("  " + to_latex(sym) + " &= " + to_latex(val));
     lines.push_back("  H_{d} &= " + to_latex(law.H_d));
     for (std::size_t i = 0; i < law.u.size(); ++i)
       lines.push_back(fmt::format("  u_{{{}}} &= {}", i + 1, to_latex(law.u[i])));
     os << "\\begin{align}\n";
     for (std::size_t k = 0; k < lines.size(); ++k) os << lines[k] << (k + 1 < lines.size() ? " \\\\\n" : "\n");
     os << "\\end{align}\n";
+    const auto& e = c->equilibrium;
+    if (!e.conditions.empty()) {
+      os << "$x^*$ is a strict minimum of $H_d$ for some $\\Phi$ only if\n\\begin{align}\n";
+      for (std::size_t k = 0; k < e.conditions.size(); ++k)
+        os << "  " << to_latex(e.conditions[k].expression) << " &"
+           << (e.conditions[k].relation == control::Condition::Relation::zero ? "= 0" : "> 0")
+           << (k + 1 < e.conditions.size() ? " \\\\\n" : "\n");
+      os << "\\end{align}\n";
+    }
   }
   if (standalone) os << "\\end{document}\n";
   return os.str();

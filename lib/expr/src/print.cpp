@@ -337,4 +337,10 @@ bool leading_minus(const GiNaC::ex& e) {
   return split_sign(e).first;
 }
 
+std::string print_numbers(const std::vector<GiNaC::numeric>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + print(v[i]);
+  return s;
+}
+
 }  // namespace idapbc::expr

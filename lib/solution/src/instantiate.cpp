@@ -62,7 +62,7 @@ bool instantiate_solved(Solved& s, const std::vector<matching::Pde>& pdes, const
 
 }  // namespace
 
-std::optional<Solution> instantiate(const Solution& s, int value) {
+std::optional<Solution> instantiate(const Solution& s, const GiNaC::numeric& value) {
   if (!s.kinetic || !s.kinetic->constant) return s;
   const GiNaC::symbol C = *s.kinetic->constant;
   const GiNaC::exmap m{{C, value}};

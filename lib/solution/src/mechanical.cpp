@@ -61,10 +61,47 @@ namespace {
 // The constants tried for a one-constant family of M_d, in this order.
 constexpr int kFamilyConstants[] = {0, 1, -1, 2, -2, 10, -10};
 
-std::string first_choice(const std::string& C, int value, bool with_equilibrium) {
-  return fmt::format("{} = {}: {}", C, value,
-                     with_equilibrium ? "the smallest |C| in {0, 1, -1, 2, -2, 10, -10} with M_d positive definite at the equilibrium"
+std::string first_choice(const std::string& C, const GiNaC::numeric& value, bool with_equilibrium) {
+  return fmt::format("{} = {}: {}", C, expr::print(value),
+                     with_equilibrium ? "the first admissible constant, M_d positive definite at the equilibrium"
                                       : "M_d nonsingular (no equilibrium given: positive definiteness not checked)");
+}
+
+bool used(const GiNaC::matrix& M, const symbol& p) {
+  for (unsigned i = 0; i < M.rows(); ++i)
+    for (unsigned j = 0; j < M.cols(); ++j)
+      if (M(i, j).has(p)) return true;
+  return false;
+}
+
+// The family's constant: the spec's parameter `C` when it declares one that no expression uses
+// (so the user can fix it, `parameters: {C: 1}`, or tune it, `design.tune: {C: [lo, hi]}`), else
+// a fresh symbol C (C_1, ... when C is taken).
+symbol family_constant(const model::Model& m, expr::SymbolTable& table) {
+  for (const auto& par : m.spec.parameters) {
+    if (par.name != "C") continue;
+    const symbol& p = par.symbol;
+    bool in_use = m.V.has(p) || used(m.M, p) || used(m.G, p) || used(m.M_d, p) || used(m.Md_Minv, p) || used(m.Kv, p);
+    for (const auto& [x, v] : m.equilibrium) in_use = in_use || v.has(p);
+    if (!in_use) return p;
+  }
+  return table.internal_symbol("C");
+}
+
+// The values tried for the family constant C, in order: the spec's value of C if it gives one;
+// the default ones within its box if it is tuned (its box is then the control stage's to search);
+// else the default ones.
+std::vector<GiNaC::numeric> family_values(const model::Model& m, const symbol& C) {
+  std::vector<GiNaC::numeric> out;
+  for (const auto& par : m.spec.parameters)
+    if (par.symbol.is_equal(C) && par.value) return {*par.value};
+  const spec::Tuned* box = nullptr;
+  for (const auto& t : m.spec.tune)
+    if (t.symbol.is_equal(C)) box = &t;
+  for (int v : kFamilyConstants)
+    if (!box || (box->lo <= v && v <= box->hi)) out.push_back(v);
+  if (out.empty()) out.push_back((box->lo + box->hi) / 2);
+  return out;
 }
 
 
@@ -283,8 +320,8 @@ void kinetic_stage(KineticStage& out, const Deadline& deadline) {
       if (!family) {
         unsolved("no first integral of the kinetic-energy PDE is linear in " + fname);
       } else {
-        const symbol C = out.pfaffian.matching.model.spec.symbols.internal_symbol("C");  // C_1 if C is taken
         // (the table is this stage's own copy of the spec's)
+        const symbol C = family_constant(m0, out.pfaffian.matching.model.spec.symbols);
         ex fam = GiNaC::normal((C - family->second) / family->first);
         kin.family = fname + " = " + expr::print(fam) + " (" + C.get_name() + " constant)";
         // f and its derivatives replaced by `value` (in the KE conditions and M_d).
@@ -305,7 +342,7 @@ void kinetic_stage(KineticStage& out, const Deadline& deadline) {
         };
         // The admissible constants, in a fixed order: the KE conditions hold (checked by
         // substitution), M_d is nonsingular and, where x* is given, positive definite there.
-        for (int cv : kFamilyConstants) {
+        for (const GiNaC::numeric& cv : family_values(m0, C)) {
           ex uc = GiNaC::normal(fam.subs(C == cv));
           if (uc.is_zero()) continue;
           GiNaC::exmap sub = substitution(uc);
@@ -317,7 +354,8 @@ void kinetic_stage(KineticStage& out, const Deadline& deadline) {
           kin.candidates.push_back(cv);
         }
         if (kin.candidates.empty()) {
-          unsolved("no constant C in the family gives a nonsingular, positive definite M_d");
+          unsolved(fmt::format("no value of {} in {} gives a nonsingular, positive definite M_d", C.get_name(),
+                               expr::print_numbers(family_values(m0, C))));
         } else {
           kin.status = Status::solved;
           out.first_value = GiNaC::normal(fam.subs(C == kin.candidates.front()));
@@ -331,7 +369,7 @@ void kinetic_stage(KineticStage& out, const Deadline& deadline) {
             kin.constant = C;
             kin.choice = fmt::format("{} free: the admissible constants are {} (M_d nonsingular{}); the "
                                      "control stage chooses one",
-                                     C.get_name(), fmt::join(kin.candidates, ", "),
+                                     C.get_name(), expr::print_numbers(kin.candidates),
                                      m0.equilibrium.empty() ? "" : " and positive definite at x*");
           } else {
             solved = *out.first_constant;

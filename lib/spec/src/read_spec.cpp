@@ -61,7 +61,7 @@ const Keys kTopKeys = {"name", "title", "source", "parameters", "assume", "let",
 const Keys kMechanicalKeys = {"q", "p", "M", "V", "G"};
 const Keys kPdeKeys = {"variables", "unknown", "equations"};
 const Keys kEquationKeys = {"coefficients", "rhs"};
-const Keys kDesignKeys = {"J_d", "R_d", "M_d", "Md_Minv", "equilibrium", "Phi", "Kv"};
+const Keys kDesignKeys = {"J_d", "R_d", "M_d", "Md_Minv", "equilibrium", "Phi", "Kv", "tune", "kappa"};
 const Keys kAssumeKeys = {"positive", "nonzero"};
 const Keys kExpectKeys = {"status", "invariants", "assignable"};
 
@@ -541,10 +541,58 @@ class Reader {
         spec_.Phi = Text{scalar(d.value, d.path, "Phi"), text_loc(d.value, d.path)};
       } else if (d.key == "equilibrium") {
         read_equilibrium(d);
+      } else if (d.key == "tune") {
+        read_tune(d);
+      } else if (d.key == "kappa") {
+        spec_.kappa = number(d.value, d.path, "kappa");
+        spec_.kappa_where = loc(d.value, d.path);
+        if (!spec_.kappa->is_positive())
+          throw errors::bad_value(spec_.kappa_where, "'kappa' must be positive");
       }
     }
     if (spec_.M_d && spec_.Md_Minv)
       throw errors::conflicting_design(key_locs_.at(e.path + "/Md_Minv"), "M_d", "Md_Minv");
+  }
+
+  // A real number: digits, Pi, functions of them (as a parameter's value).
+  GiNaC::numeric number(const YAML::Node& n, const std::string& path, const std::string& what) {
+    if (!n.IsScalar()) throw errors::wrong_type(loc(n, path), what, "a number", type_name(n));
+    expr::SymbolTable constants;
+    spend(n, path);
+    GiNaC::ex v;
+    try {
+      v = expr::parse(n.Scalar(), constants, text_loc(n, path));
+    } catch (const UserError& err) {
+      if (err.id() == "unknown_symbol" || err.id() == "expression_syntax" || err.id() == "unknown_function" ||
+          err.id() == "missing_arguments")
+        throw errors::wrong_type(loc(n, path), what, "a number", "an expression");
+      throw;
+    }
+    GiNaC::ex f = evaluate(v, loc(n, path), what);
+    if (!GiNaC::is_a<GiNaC::numeric>(f) || !GiNaC::ex_to<GiNaC::numeric>(f).is_real())
+      throw errors::wrong_type(loc(n, path), what, "a real number", "an expression");
+    return GiNaC::ex_to<GiNaC::numeric>(GiNaC::is_a<GiNaC::numeric>(v) ? v : f);
+  }
+
+  // design.tune: parameter -> [lo, hi].
+  void read_tune(const Entry& d) {
+    for (auto& t : entries(d.value, d.path, "tune", nullptr)) {
+      const SourceLocation where = loc(t.key_node, t.path);
+      const expr::NameEntry* s = spec_.symbols.find(t.key);
+      if (!s) throw errors::unknown_symbol(where, t.key, closest(t.key, spec_.symbols.names()));
+      if (s->kind != expr::NameKind::parameter)
+        throw errors::bad_value(where, fmt::format("'{}' under 'tune' must be a parameter, but it is {}", t.key,
+                                                   expr::describe(s->kind)));
+      const std::string what = fmt::format("the range of '{}'", t.key);
+      if (!t.value.IsSequence() || t.value.size() != 2)
+        throw errors::wrong_type(loc(t.value, t.path), what, "a list [lo, hi]",
+                                 t.value.IsSequence() ? fmt::format("a list of {}", t.value.size()) : type_name(t.value));
+      Tuned tuned{GiNaC::ex_to<GiNaC::symbol>(s->value), number(t.value[0], t.path + "/0", what),
+                  number(t.value[1], t.path + "/1", what), where};
+      if (!(tuned.lo < tuned.hi))
+        throw errors::bad_value(loc(t.value, t.path), fmt::format("{} must have lo < hi", what));
+      spec_.tune.push_back(std::move(tuned));
+    }
   }
 
   void read_equilibrium(const Entry& d) {

@@ -1,6 +1,7 @@
 // Kinetic-energy matching: kinetic_matching / solve_J2 / kinetic_holds, and the
 // mechanical branch of solution::solve. Expected values were derived
 // independently with SymPy (eliminating J_2 from eq. 4a by hand).
+#include <algorithm>
 #include <cmath>
 
 #include "helpers.hpp"
@@ -490,11 +491,11 @@ TEST(Kinetic, FamilyConstantStaysFreeUntilTheController) {
   ASSERT_TRUE(s.kinetic && s.kinetic->constant);
   const GiNaC::symbol C = *s.kinetic->constant;
   EXPECT_EQ(C.get_name(), "C");
-  EXPECT_EQ(s.kinetic->candidates, (std::vector<int>{0, 1, -1, 2, -2}));
+  EXPECT_EQ(s.kinetic->candidates, (std::vector<GiNaC::numeric>{0, 1, -1, 2, -2}));
   ASSERT_TRUE(s.kinetic->M_d);
   EXPECT_TRUE(s.kinetic->M_d->has(C));
   ASSERT_EQ(s.status(), Status::solved);
-  for (int value : s.kinetic->candidates) {
+  for (const GiNaC::numeric& value : s.kinetic->candidates) {
     auto i = solution::instantiate(s, value);
     ASSERT_TRUE(i.has_value()) << value;
     EXPECT_FALSE(i->kinetic->constant.has_value());
@@ -504,7 +505,12 @@ TEST(Kinetic, FamilyConstantStaysFreeUntilTheController) {
   auto r = pipeline::run_solve(spec::read_source(IDAPBC_SOURCE_DIR "/specs/cable_spatial.yaml"), Deadline(30));
   ASSERT_TRUE(r.controller && r.controller->chosen);
   ASSERT_TRUE(r.solution.kinetic);
-  EXPECT_EQ(r.solution.kinetic->candidates, (std::vector<int>{0}));  // the instance reported
+  // The instance reported: one of the admissible values, the design search's (largest margin).
+  ASSERT_EQ(r.solution.kinetic->candidates.size(), 1u);
+  EXPECT_NE(std::find(s.kinetic->candidates.begin(), s.kinetic->candidates.end(), r.solution.kinetic->candidates[0]),
+            s.kinetic->candidates.end());
+  ASSERT_TRUE(r.controller->design_choice);
+  EXPECT_GT(r.controller->design_choice->margin, 0);
   EXPECT_FALSE(r.solution.kinetic->M_d->has(C));
 }
 
@@ -515,7 +521,7 @@ TEST(Kinetic, InstancesReportTheirOwnMd) {
       pipeline::run_pdes(spec::read_source(IDAPBC_SOURCE_DIR "/tests/golden/unseen/iwp_unknown_md22.yaml")),
       Deadline(30));
   ASSERT_TRUE(s.kinetic && s.kinetic->constant);
-  EXPECT_EQ(s.kinetic->candidates.front(), 1);
+  EXPECT_EQ(s.kinetic->candidates.front(), GiNaC::numeric(1));
   auto zero = solution::instantiate(s, 0), one = solution::instantiate(s, 1);
   ASSERT_TRUE(zero && one);
   ASSERT_TRUE(zero->kinetic->M_d_positive && one->kinetic->M_d_positive);

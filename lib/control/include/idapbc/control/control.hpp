@@ -36,6 +36,18 @@ struct Law {
   Evidence verified_by = Evidence::none;
 };
 
+// A condition on the design's constants for x* to be assignable ("what to change"): in the
+// constants of the design (those of J_d, R_d, M_d, x*, the tuned ones), every other parameter
+// at its value, positive factors removed.
+struct Condition {
+  enum class Relation { positive, zero };
+  GiNaC::ex expression;                // > 0 or = 0
+  Relation relation = Relation::positive;
+  std::string what;                    // where it comes from, for people
+  std::string bound;                   // solved for its one constant, if linear ("c3 < -0.9")
+  std::optional<bool> holds;           // at the spec's values
+};
+
 struct Equilibrium {
   bool given = false;                 // the spec has design.equilibrium
   bool assignable = false;            // a Phi was found (or given) with a strict minimum at x*
@@ -56,6 +68,17 @@ struct Equilibrium {
   bool ill_conditioned = false;       // smallest/largest eigenvalue below kIllConditioned
   std::vector<std::vector<double>> restricted_hessian;  // on the kernel of d xi(x*)
   std::vector<double> restricted_eigenvalues;
+  std::optional<double> margin;       // smallest restricted eigenvalue / scale (landscape.hpp)
+  bool kappa_given = false;           // design.kappa
+  std::vector<Condition> conditions;  // when not assignable: what the constants must satisfy
+  bool proved = false;                // not assignable for every value of the design constants
+};
+
+// The constants chosen by the design search (design.tune and M_d's family constant).
+struct DesignChoice {
+  std::vector<std::pair<GiNaC::symbol, GiNaC::numeric>> values;  // in the order of the spec
+  double margin = 0;            // the landscape's margin at the values
+  std::string method;           // for people: grid, refinement, rounding, evaluations
 };
 
 // A minimum whose smallest/largest Hessian eigenvalue is below this is reported as ill
@@ -72,6 +95,7 @@ struct Controller {
   // When M_d has a free family constant: the solution with the constant this controller
   // chose (solution::instantiate), which the results report.
   std::optional<solution::Solution> solution;
+  std::optional<DesignChoice> design_choice;  // with design.tune or a family constant
   // The law to report: the chosen one if any, else the general one.
   const Law& law() const { return chosen ? *chosen : general; }
 };

@@ -8,6 +8,7 @@
 #include <ginac/ginac.h>
 
 #include <string>
+#include <vector>
 
 namespace idapbc::expr {
 
@@ -18,6 +19,8 @@ enum class Style { input, latex, c, python, matlab };
 
 // The expression in the given style.
 std::string print(const GiNaC::ex& e, Style style = Style::input);
+// "0, 1, -1/2": numbers in the input syntax, comma-separated.
+std::string print_numbers(const std::vector<GiNaC::numeric>& v);
 
 // True when the canonical form of `e` starts with a minus sign.
 bool leading_minus(const GiNaC::ex& e);

@@ -57,7 +57,7 @@ struct Kinetic {
   // order tried (M_d nonsingular and positive definite at x*). The control stage chooses one
   // (instantiate below).
   std::optional<GiNaC::symbol> constant;
-  std::vector<int> candidates;
+  std::vector<GiNaC::numeric> candidates;
   std::optional<GiNaC::matrix> M_d, J_2;
   std::optional<bool> M_d_positive;   // at the equilibrium, with the parameter values
   bool verified = false;              // KE matching holds for all p with M_d and J_2
@@ -106,7 +106,7 @@ Solution solve_potential(const KineticStage& k, const Deadline& deadline);
 // again by substitution (each invariant still annihilated and the invariants still
 // independent, the particular solution still one), M_d(q*) checked again. Nullopt when the
 // instance degenerates. A pure function: `s` is not changed.
-std::optional<Solution> instantiate(const Solution& s, int value);
+std::optional<Solution> instantiate(const Solution& s, const GiNaC::numeric& value);
 
 // The general solution as text: "Phi(phi_1, ...) + particular" or
 // "Phi(phi_1, ...) = 0" (implicit).

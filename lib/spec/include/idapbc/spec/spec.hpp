@@ -66,6 +66,13 @@ struct Text {
   SourceLocation where;
 };
 
+// A parameter the tool may choose (design.tune), in [lo, hi].
+struct Tuned {
+  GiNaC::symbol symbol;  // a declared parameter
+  GiNaC::numeric lo, hi;
+  SourceLocation where;
+};
+
 struct Expect {
   std::optional<std::string> status;
   std::optional<int> invariants;
@@ -105,6 +112,9 @@ struct Spec {
   std::vector<Assignment> equilibrium;
   SourceLocation equilibrium_where;
   std::optional<Text> Phi;
+  std::vector<Tuned> tune;              // in the order written
+  std::optional<GiNaC::numeric> kappa;  // the default Phi's quadratic weight, if fixed
+  SourceLocation kappa_where;
   Expect expect;
 };
 
