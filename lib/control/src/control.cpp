@@ -327,6 +327,16 @@ std::optional<solution::Solution> with_values(const solution::Solution& s, const
   return out;
 }
 
+// The controller of the solution with the constants at `values`, reporting that solution.
+std::optional<Controller> build_at(const solution::Solution& s, const Values& values, const Deadline& deadline,
+                                   const std::vector<GiNaC::symbol>& free) {
+  auto instance = with_values(s, values);
+  if (!instance) return std::nullopt;
+  auto c = build(*instance, deadline, free);
+  if (c) c->solution = std::move(instance);
+  return c;
+}
+
 std::string range_text(const detail::Range& r) {
   return r.lo == r.hi ? fmt::format("{} = {:g}", r.symbol.get_name(), r.lo)
                       : fmt::format("{} in [{:g}, {:g}]", r.symbol.get_name(), r.lo, r.hi);
@@ -358,6 +368,17 @@ std::optional<Controller> design(const solution::Solution& s, const Deadline& de
     free.push_back(*C);
   }
   if (free.empty()) return build(s, deadline);
+  // One admissible value and nothing tuned: nothing to choose.
+  if (ranges.empty() && discrete.size() == 1) {
+    auto c = build_at(s, {{*C, discrete.front()}}, deadline, free);
+    if (c && c->solution && c->solution->kinetic) {
+      const bool given = std::any_of(m.spec.parameters.begin(), m.spec.parameters.end(),
+                                     [&](const spec::Parameter& p) { return p.symbol.is_equal(*C) && p.value; });
+      c->solution->kinetic->choice = fmt::format("{} = {}: {}", C->get_name(), expr::print(discrete.front()),
+                                                 given ? "the spec's value" : "the only admissible constant");
+    }
+    return c;
+  }
   // The written values (a tuned parameter without one: its box's midpoint), the family constant
   // at its first admissible value: where x* is reported when nothing better is found.
   Values written;
@@ -368,13 +389,7 @@ std::optional<Controller> design(const solution::Solution& s, const Deadline& de
                                              : detail::decimal((ranges[i].lo + ranges[i].hi) / 2, 6)});
   }
   if (!discrete.empty()) written.push_back({*C, discrete.front()});
-  auto at = [&](const Values& values) -> std::optional<Controller> {
-    auto instance = with_values(s, values);
-    if (!instance) return std::nullopt;
-    auto c = build(*instance, deadline, free);
-    if (c) c->solution = std::move(instance);
-    return c;
-  };
+  auto at = [&](const Values& values) { return build_at(s, values, deadline, free); };
   auto ready = setup(s);
   if (m.equilibrium.empty() || !ready) return at(written);  // nothing to search for
 

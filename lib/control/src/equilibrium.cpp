@@ -203,7 +203,11 @@ Equilibrium choose_phi(const Shaping& s, const spec::Spec& spec, const Deadline&
   auto B = numeric(H, s.parameters);
   auto J = numeric(Jx, merged(s.point, s.parameters));
   if (!B || !J) {
-    eq.reason = "the Hessian at x* has no numeric value (give every parameter a value)";
+    const bool all_values = std::all_of(spec.parameters.begin(), spec.parameters.end(),
+                                        [](const spec::Parameter& p) { return p.value.has_value(); });
+    eq.reason = all_values ? "the Hessian of H_d at x* is not finite at the parameter values (a denominator "
+                             "vanishes there)"
+                           : "the Hessian at x* has no numeric value (give every parameter a value)";
     return eq;
   }
   auto Z = kernel(*J, n);
