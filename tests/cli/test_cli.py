@@ -214,6 +214,53 @@ class Cli(unittest.TestCase):
             self.assertEqual(ET.parse(os.path.join(d, "cable_planar_sim.svg")).getroot().tag,
                              "{http://www.w3.org/2000/svg}svg")
 
+    def test_tune_chooses_certifies_and_simulates(self):
+        # Issue 13: the shipped maglev as written is not assignable; with c3 tuned it is, and
+        # every later output uses the chosen value.
+        p = run("solve", os.path.join(SPECS, "maglev_tune.yaml"), "--format", "json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        j = json.loads(p.stdout)
+        d = j["design_choice"]
+        c3 = d["values"]["c3"]
+        self.assertTrue(-5 <= c3 <= 5)
+        self.assertGreater(d["margin"], 0)
+        self.assertIn("grid", d["method"])
+        self.assertTrue(j["equilibrium"]["assignable"])
+        self.assertTrue(j["equilibrium"]["hessian_positive"])
+        self.assertTrue(j["controller"]["closed_loop_verified"])
+        text = run("solve", os.path.join(SPECS, "maglev_tune.yaml")).stdout
+        self.assertIn("design choice: c3 = %s" % d["exact"]["c3"], text)
+        code = run("solve", os.path.join(SPECS, "maglev_tune.yaml"), "--format", "python").stdout
+        self.assertIn("= c3  (%s, chosen by the design search)" % d["exact"]["c3"], code)
+        with tempfile.TemporaryDirectory() as dd:
+            p = run("simulate", os.path.join(SPECS, "maglev_tune.yaml"), "--format", "json", cwd=dd)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertTrue(json.loads(p.stdout)["simulation"]["converged"])
+        # As written (c3 = 0.5): not assignable, and the condition on the design's constants.
+        p = run("solve", os.path.join(SPECS, "maglev.yaml"), "--format", "json")
+        self.assertEqual(p.returncode, 1)
+        e = json.loads(p.stdout)["equilibrium"]
+        self.assertFalse(e["assignable"])
+        self.assertFalse(e["proved"])
+        self.assertTrue(e["conditions"])
+        self.assertFalse(e["conditions"][0]["holds"])
+
+    def test_tune_proves_when_no_value_works(self):
+        p = run("solve", os.path.join(SPECS, "pendubot_tune.yaml"), "--format", "json")
+        self.assertEqual(p.returncode, 1)
+        j = json.loads(p.stdout)
+        self.assertNotIn("design_choice", j)
+        self.assertFalse(j["equilibrium"]["assignable"])
+        self.assertTrue(j["equilibrium"]["proved"])
+        self.assertIn("proved: the Hessian of H_d at x* restricted to the kernel", j["equilibrium"]["reason"])
+        self.assertIn("lambda1", j["equilibrium"]["reason"])
+        p = run("solve", os.path.join(SPECS, "iwp_tune.yaml"), "--format", "json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        j = json.loads(p.stdout)
+        a2 = j["design_choice"]["values"]["a2"]
+        self.assertLess(a2 * a2, 3.0 * 2.0)  # M_d = [[3, a2], [a2, 2]] positive definite
+        self.assertTrue(j["kinetic"]["M_d_positive_at_equilibrium"])
+
     def test_simulate_bad_x0_is_a_usage_error(self):
         with tempfile.TemporaryDirectory() as d:
             p = run("simulate", os.path.join(SPECS, "cable_planar.yaml"), "--x0", "1,2", cwd=d)

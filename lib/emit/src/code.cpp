@@ -98,8 +98,15 @@ std::string header_comment(const std::string& lead, const std::string& name, con
   Names n = names;
   for (std::size_t i = 0; i < l.x.size(); ++i) os << lead << fmt::format("  {} = {}\n", index("x", i), n.of(l.x[i]));
   os << lead << "p (parameters):\n";
+  auto chosen = [&](const GiNaC::symbol& s) {
+    if (c.design_choice)
+      for (const auto& [sym, v] : c.design_choice->values)
+        if (sym.is_equal(s)) return true;
+    return false;
+  };
   for (std::size_t i = 0; i < l.parameters.size(); ++i)
-    os << lead << fmt::format("  {} = {}  ({})\n", index("p", i), n.of(l.parameters[i].symbol), value_of(l.parameters[i]));
+    os << lead << fmt::format("  {} = {}  ({}{})\n", index("p", i), n.of(l.parameters[i].symbol), value_of(l.parameters[i]),
+                              chosen(l.parameters[i].symbol) ? ", chosen by the design search" : "");
   return os.str();
 }
 
