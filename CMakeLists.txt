@@ -82,7 +82,7 @@ idapbc_stage(expr SOURCES lib/expr/src/symbol_table.cpp lib/expr/src/parse.cpp
              lib/expr/src/gave_up.cpp
              DEPS idapbc::core idapbc_cas)
 idapbc_stage(spec SOURCES lib/spec/src/source.cpp lib/spec/src/read_spec.cpp
-             DEPS idapbc::expr ${IDAPBC_YAML})
+             DEPS idapbc::expr ${IDAPBC_YAML} nlohmann_json::nlohmann_json)
 idapbc_stage(model SOURCES lib/model/src/build_model.cpp lib/model/src/checks.cpp
              DEPS idapbc::spec)
 idapbc_stage(matching SOURCES lib/matching/src/annihilator.cpp lib/matching/src/matching.cpp

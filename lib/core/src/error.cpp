@@ -77,6 +77,12 @@ UserError empty_spec(const Loc& l) { return {"empty_spec", l, "the spec is empty
 UserError syntax(const Loc& l, std::string_view what) {
   return {"syntax", l, fmt::format("invalid YAML/JSON: {}", what)};
 }
+UserError json_syntax(const Loc& l, std::string_view what) {
+  return {"syntax", l, fmt::format("invalid JSON (a .json file is read as strict JSON): {}", what)};
+}
+UserError yaml_tab(const Loc& l) {
+  return {"syntax", l, "a tab in the indentation: YAML indents with spaces only; replace the tab with spaces"};
+}
 UserError nesting_too_deep(const Loc& l, int limit) {
   return {"nesting_too_deep", l, fmt::format("the document nests deeper than {} levels", limit)};
 }

@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fmt/format.h>
+
 #include <functional>
 #include <optional>
 #include <sstream>
@@ -114,6 +116,8 @@ class Parser {
       } else if (c == ',') {
         tokens_.push_back({Tok::comma, ",", i++});
       } else {
+        if (auto look_alike = ascii_look_alike(i))
+          throw errors::expr_syntax(at(i), *look_alike);
         std::string shown = (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
                                 ? "non-ASCII or control character"
                                 : "character '" + std::string(1, c) + "'";
@@ -121,6 +125,31 @@ class Parser {
       }
     }
     tokens_.push_back({Tok::end, "", n});
+  }
+
+  // A Unicode character that stands for an ASCII operator (text pasted from a paper or a word
+  // processor), named with its fix; nullopt otherwise.
+  std::optional<std::string> ascii_look_alike(std::size_t i) const {
+    static const struct {
+      const char* utf8;
+      const char* name;
+      const char* fix;
+    } table[] = {
+        {"\u2212", "U+2212 MINUS SIGN", "-"},       {"\u2013", "U+2013 EN DASH", "-"},
+        {"\u2014", "U+2014 EM DASH", "-"},          {"\u00d7", "U+00D7 MULTIPLICATION SIGN", "*"},
+        {"\u22c5", "U+22C5 DOT OPERATOR", "*"},     {"\u00b7", "U+00B7 MIDDLE DOT", "*"},
+        {"\u2217", "U+2217 ASTERISK OPERATOR", "*"}, {"\u00f7", "U+00F7 DIVISION SIGN", "/"},
+        {"\u2215", "U+2215 DIVISION SLASH", "/"},   {"\u00b2", "U+00B2 SUPERSCRIPT TWO", "^2"},
+        {"\u00b3", "U+00B3 SUPERSCRIPT THREE", "^3"}, {"\u03c0", "U+03C0 GREEK SMALL LETTER PI", "Pi"},
+        {"\u00a0", "U+00A0 NO-BREAK SPACE", "a space"},
+    };
+    for (const auto& t : table) {
+      const std::string u = t.utf8;
+      if (text_.compare(i, u.size(), u) == 0)
+        return fmt::format("'{}' ({}) in expression: write {}", u, t.name,
+                           std::string(t.fix) == "a space" ? "a space" : "'" + std::string(t.fix) + "'");
+    }
+    return std::nullopt;
   }
 
   const Token& peek() const { return tokens_[next_]; }
@@ -359,6 +388,7 @@ class Parser {
       if (call) throw errors::not_a_function(at(t.pos), n);
       return GiNaC::Pi;
     }
+    if (n == "diff") return derivative(t, depth);
     if (Builtin f = find_builtin(n)) {
       if (!call) throw errors::missing_arguments(at(t.pos), n);
       auto args = arguments(depth);
@@ -382,6 +412,36 @@ class Parser {
     }
     if (call) throw errors::not_a_function(at(t.pos), n);
     return e->value;
+  }
+
+  // diff(f, i, j, ...)(args): the derivative of the unknown function f by its arguments i, j,
+  // ... (1-based), at args; the form in which every output prints derivatives.
+  GiNaC::ex derivative(const Token& t, int depth) {
+    auto bad = [&](const std::string& why) {
+      return errors::expr_syntax(at(t.pos), "diff(f, i, ...)(args) " + why);
+    };
+    if (peek().kind != Tok::lparen) throw errors::missing_arguments(at(t.pos), "diff");
+    take();
+    const Token& f = take();
+    const NameEntry* e = f.kind == Tok::name ? table_.find(f.text) : nullptr;
+    if (!e || e->kind != NameKind::function) throw bad("needs an unknown function as its first argument");
+    GiNaC::paramset by;
+    while (peek().kind == Tok::comma) {
+      take();
+      const Token& k = take();
+      if (k.kind != Tok::number || k.text.find_first_not_of("0123456789") != std::string::npos)
+        throw bad("needs the positions of the arguments, 1, 2, ...");
+      const unsigned long i = k.text.size() > 3 ? 0 : std::stoul(k.text);
+      if (i < 1 || i > e->arity) throw bad(fmt::format("'{}' has {} argument(s), not {}", f.text, e->arity, k.text));
+      by.insert(static_cast<unsigned>(i - 1));
+    }
+    if (by.empty()) throw bad("needs at least one argument position");
+    if (peek().kind != Tok::rparen) throw bad("needs ')' after the positions");
+    take();
+    if (peek().kind != Tok::lparen) throw bad("needs the arguments: diff(f, 1)(x)");
+    auto args = arguments(depth);
+    if (args.size() != e->arity) throw errors::arity(at(f.pos), f.text, e->arity, args.size());
+    return GiNaC::fderivative(e->serial, by, GiNaC::exvector(args.begin(), args.end()));
   }
 
   std::vector<std::string> function_names() const {

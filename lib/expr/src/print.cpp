@@ -180,7 +180,8 @@ class Printer {
       }
       return "Pi";
     }
-    if (GiNaC::is_a<GiNaC::function>(e) && !GiNaC::is_a<GiNaC::fderivative>(e)) return call(e);
+    if (GiNaC::is_a<GiNaC::fderivative>(e)) return derivative(e);
+    if (GiNaC::is_a<GiNaC::function>(e)) return call(e);
     std::ostringstream os;
     if (latex_) os << GiNaC::latex << e;
     else os << GiNaC::dflt << e;
@@ -212,6 +213,31 @@ class Printer {
     if (n == "abs") return "\\left|" + args + "\\right|";
     std::string head = is_builtin(n) ? latex_function(n) : tex_name(n);
     return head + "\\left(" + args + "\\right)";
+  }
+
+  // A derivative of an unknown function at its arguments. Input syntax (and code):
+  // diff(f, i, j, ...)(args), the 1-based indices of the arguments differentiated by, as the
+  // parser reads it back. LaTeX: f'(x), f''(x) for one argument, D_{i,j} f(x, y) for several.
+  std::string derivative(const GiNaC::ex& e) {
+    const auto& d = GiNaC::ex_to<GiNaC::fderivative>(e);
+    const std::string n = d.get_name();
+    std::vector<unsigned> by(d.derivatives().begin(), d.derivatives().end());
+    std::sort(by.begin(), by.end());
+    std::string args, indices;
+    for (std::size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + str(e.op(i));
+    for (std::size_t i = 0; i < by.size(); ++i) indices += (i ? "," : "") + std::to_string(by[i] + 1);
+    if (!latex_) return "diff(" + n + ", " + replace_commas(indices) + ")(" + args + ")";
+    const std::string head = tex_name(n);
+    if (e.nops() == 1)
+      return head + (by.size() <= 3 ? std::string(by.size(), '\'') : "^{(" + std::to_string(by.size()) + ")}") +
+             "\\left(" + args + "\\right)";
+    return "D_{" + indices + "}" + head + "\\left(" + args + "\\right)";
+  }
+
+  static std::string replace_commas(std::string s) {
+    std::string out;
+    for (char c : s) out += c == ',' ? std::string(", ") : std::string(1, c);
+    return out;
   }
 
   std::string power(const GiNaC::ex& e, int context) {

@@ -16,7 +16,7 @@
 namespace idapbc::expr {
 
 namespace {
-constexpr std::string_view kConstants[] = {"Pi"};
+constexpr std::string_view kConstants[] = {"Pi", "diff"};  // diff(f, k)(x): a derivative (parse.cpp)
 
 unsigned register_function(const std::string& name, unsigned arity) {
   static std::map<std::pair<std::string, unsigned>, unsigned> cache;

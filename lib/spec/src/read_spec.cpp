@@ -1,6 +1,7 @@
 // The spec reader: YAML and JSON (both through yaml-cpp, so both give
 // positions), strict about structure: every key known, no duplicates,
 // every identifier declared, every expression parsed at its location.
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <fmt/format.h>
@@ -668,6 +669,33 @@ class Reader {
 
 }  // namespace
 
+namespace {
+
+bool is_json(const std::string& file) {
+  return file.size() >= 5 && file.compare(file.size() - 5, 5, ".json") == 0;
+}
+
+// A .json file is JSON, strictly (a trailing comma or a comment is an error, not YAML): checked
+// by nlohmann's parser, its error located by line and column; yaml-cpp then reads it (JSON is
+// YAML) for the positions of every node.
+void check_json(const SourceText& src) {
+  try {
+    (void)nlohmann::json::parse(src.text);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < src.text.size(); ++i) {
+      if (src.text[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    std::string what = e.what();
+    if (auto at = what.find(": syntax error "); at != std::string::npos) what = what.substr(at + 2);
+    else if (auto colon = what.rfind("] "); colon != std::string::npos) what = what.substr(colon + 2);
+    throw errors::json_syntax({src.file, line, col, ""}, what);
+  }
+}
+
+}  // namespace
+
 Spec read_spec(const SourceText& src) {
   Spec spec;
   spec.file = src.file;
@@ -676,10 +704,23 @@ Spec read_spec(const SourceText& src) {
   if (src.text.find('\0') != std::string::npos)
     throw errors::syntax({src.file, 1, 1, ""}, "the file contains NUL bytes (is it binary?)");
   check_nesting(src);
+  if (is_json(src.file)) check_json(src);
   YAML::Node root;
   try {
     root = YAML::Load(src.text);
   } catch (const YAML::Exception& e) {
+    // YAML indents with spaces; a tab in the indentation is the commonest cause, named here.
+    std::size_t line = 1, start = 0;
+    for (std::size_t i = 0; i <= src.text.size(); ++i) {
+      if (i < src.text.size() && src.text[i] != '\n') continue;
+      const std::string l = src.text.substr(start, i - start);
+      const std::size_t indent = l.find_first_not_of(" \t");
+      const std::size_t tab = l.find('\t');
+      if (tab != std::string::npos && (indent == std::string::npos || tab < indent))
+        throw errors::yaml_tab({src.file, line, tab + 1, ""});
+      ++line;
+      start = i + 1;
+    }
     throw errors::syntax({src.file, e.mark.line + 1, e.mark.column + 1, ""}, e.msg);
   }
   Reader(src, spec).read(root);

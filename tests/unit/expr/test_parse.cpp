@@ -17,6 +17,8 @@ struct Fixture : ::testing::Test {
     t.declare_function("lam", 1, w);
     t.declare_let("s", x + y, w);
   }
+  // A second unknown function, of two arguments.
+  void w2() { t.declare_function("F2", 2, {"t.yaml", 1, 1, "/unknowns"}); }
   GiNaC::ex p(const std::string& s) { return expr::parse(s, t, {"t.yaml", 5, 10, "/H"}); }
   std::string err(const std::string& s) {
     return test::error_of([&] { p(s); });
@@ -114,4 +116,24 @@ TEST(SymbolTable, DuplicatesAndReserved) {
             "t.yaml:1:1: error[reserved_name]: 'sin' is a built-in function or constant and cannot be declared (at /p)");
   GiNaC::symbol h = t.internal_symbol("x");
   EXPECT_NE(h.get_name(), "x");  // renamed, never shadows a user name
+}
+
+// Issue 15: derivatives of unknown functions print in the input syntax and parse back.
+TEST_F(Fixture, DerivativesPrintInTheInputSyntaxAndParseBack) {
+  w2();
+  const GiNaC::ex lam_x = p("lam(x)");
+  const GiNaC::ex d = lam_x.diff(x);
+  EXPECT_EQ(expr::print(d), "diff(lam, 1)(x)");
+  EXPECT_EQUIV(p(expr::print(d)), d);
+  const GiNaC::ex f = p("F2(x^2, y)");
+  const GiNaC::ex dd = f.diff(x).diff(y);
+  EXPECT_EQUIV(p(expr::print(dd)), dd);
+  EXPECT_EQUIV(p("diff(F2, 2, 1)(x, y)"), p("F2(x, y)").diff(x).diff(y));
+  EXPECT_EQ(expr::print(p("lam(x)").diff(x).diff(x), expr::Style::latex), "\\mathit{lam}''\\left(x\\right)");
+  EXPECT_EQ(expr::print(p("F2(x, y)").diff(y), expr::Style::latex).substr(0, 5), "D_{2}");
+  EXPECT_EQ(err("diff(x, 1)(x)"), "t.yaml:5:10: error[expression_syntax]: diff(f, i, ...)(args) needs an unknown function as its first argument (at /H)");
+  EXPECT_EQ(err("diff(lam, 2)(x)"), "t.yaml:5:10: error[expression_syntax]: diff(f, i, ...)(args) 'lam' has 1 argument(s), not 2 (at /H)");
+  EXPECT_EQ(err("diff(lam)(x)"), "t.yaml:5:10: error[expression_syntax]: diff(f, i, ...)(args) needs at least one argument position (at /H)");
+  EXPECT_EQ(err("diff(lam, 1)"), "t.yaml:5:10: error[expression_syntax]: diff(f, i, ...)(args) needs the arguments: diff(f, 1)(x) (at /H)");
+  EXPECT_FALSE(err("diff").empty());
 }

@@ -133,3 +133,24 @@ TEST(ReadSpec, Issue6ValuesTooLargeToEvaluate) {
             "t.yaml:6:27: error[bad_value]: the equilibrium value of 'x' is too large to evaluate "
             "(at /design/equilibrium/x)");
 }
+
+// Issue 15: a .json file is strict JSON with a located error; a tab in YAML indentation and a
+// Unicode minus in an expression are named, with the fix.
+TEST(ReadSpec, JsonIsStrictTabsAndUnicodeMinusAreNamed) {
+  auto read_as = [](const std::string& file, const std::string& text) {
+    return test::error_of([&] { spec::read_spec({file, text}); });
+  };
+  const std::string json = "{\"name\": \"a\", \"states\": [\"x\"], \"H\": \"x^2\",\n \"J\": [[0]], \"g\": [[1]],}\n";
+  EXPECT_EQ(read_as("t.json", json),
+            "t.json:2:25: error[syntax]: invalid JSON (a .json file is read as strict JSON): syntax error while "
+            "parsing object key - unexpected '}'; expected string literal");
+  EXPECT_EQ(read_as("t.yaml", json), "");  // as YAML (a flow map) the trailing comma is allowed
+  std::string ok = json;
+  ok.erase(ok.rfind(','), 1);
+  EXPECT_EQ(read_as("t.json", ok), "");
+  EXPECT_EQ(read_as("t.yaml", "name: a\nstates: [x]\n\tH: x\nJ: [[0]]\ng: [[1]]\n"),
+            "t.yaml:3:1: error[syntax]: a tab in the indentation: YAML indents with spaces only; replace the tab "
+            "with spaces");
+  EXPECT_EQ(read_as("t.yaml", "name: a\nstates: [x]\nH: \"x\xe2\x88\x92" "2\"\nJ: [[0]]\ng: [[1]]\n"),
+            "t.yaml:3:6: error[expression_syntax]: '\xe2\x88\x92' (U+2212 MINUS SIGN) in expression: write '-' (at /H)");
+}

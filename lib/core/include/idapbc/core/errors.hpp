@@ -17,6 +17,8 @@ UserError input_too_large(const Loc&, std::size_t bytes, std::size_t limit);
 UserError expanded_too_large(const Loc&, std::size_t limit);  // YAML aliases
 UserError empty_spec(const Loc&);
 UserError syntax(const Loc&, std::string_view what);  // YAML/JSON syntax
+UserError json_syntax(const Loc&, std::string_view what);  // a .json file, strictly
+UserError yaml_tab(const Loc&);  // a tab in YAML indentation
 UserError nesting_too_deep(const Loc&, int limit);
 
 // Document structure
