@@ -1,5 +1,6 @@
 // idapbc: the command line. Options -> pipeline -> emitter; exit codes are
 // mapped here and nowhere else (listed in the README). No mathematics here.
+#include <algorithm>
 #include <CLI/CLI.hpp>
 
 #include <sys/resource.h>
@@ -264,7 +265,8 @@ void common_options(CLI::App* cmd, Options& o, const std::vector<std::string>& f
   cmd->add_option("--format", o.format, "Output format")
       ->check(CLI::IsMember(formats));
   cmd->add_option("-o,--output", o.output, "Write the output to FILE instead of standard output");
-  cmd->add_flag("--standalone", o.standalone, "LaTeX: a complete document for pdflatex");
+  if (std::find(formats.begin(), formats.end(), "latex") != formats.end())
+    cmd->add_flag("--standalone", o.standalone, "LaTeX: a complete document for pdflatex");
   cmd->add_option("--memory-limit", o.memory_mib, "Address-space limit in MiB (default 2048; 0: none)")
       ->check(CLI::NonNegativeNumber);
 }
