@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "idapbc/emit/emit.hpp"
+#include "readable.hpp"
 #include "idapbc/emit/names.hpp"
 #include "idapbc/expr/print.hpp"
 #include "idapbc/expr/tex_name.hpp"
@@ -202,17 +203,18 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
   }
   if (c && !c->general.u.empty()) {
     const control::Law& law = c->law();
-    j["H_d"] = to_string(law.H_d);
+    const Lets lets(model.spec);
+    j["H_d"] = to_string(with_lets(law.H_d, lets));
     nlohmann::json cj;
     cj["u"] = nlohmann::json::array();
-    for (const auto& u : law.u) cj["u"].push_back(to_string(u));
+    for (const auto& u : law.u) cj["u"].push_back(to_string(with_lets(u, lets)));
     cj["closed_loop_verified"] = law.closed_loop_verified;
     if (law.closed_loop_verified) cj["verified_by"] = name(law.verified_by);
     cj["Phi"] = c->equilibrium.Phi && c->chosen ? to_string(*c->equilibrium.Phi)
                                                 : "free: any smooth function of the invariants";
-    cj["H_d_general"] = to_string(c->general.H_d);
+    cj["H_d_general"] = to_string(with_lets(c->general.H_d, lets));
     cj["u_general"] = nlohmann::json::array();
-    for (const auto& u : c->general.u) cj["u_general"].push_back(to_string(u));
+    for (const auto& u : c->general.u) cj["u_general"].push_back(to_string(with_lets(u, lets)));
     j["controller"] = cj;
     j["equilibrium"] = equilibrium_json(c->equilibrium);
   }
@@ -314,8 +316,10 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
          << (e.user_Phi     ? "    [from the spec]\n"
              : e.kappa_given ? "    [chosen: kappa = " + to_string(*e.kappa) + " from design.kappa]\n"
                              : "    [chosen: kappa = " + to_string(*e.kappa) + ", a power of ten by the conditioning of the Hessian]\n");
-    os << "H_d = " << to_string(law.H_d) << "\n";
-    for (std::size_t i = 0; i < law.u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(law.u[i]) << "\n";
+    const Lets lets(sol.pfaffian.matching.model.spec);
+    os << "H_d = " << to_string(with_lets(law.H_d, lets)) << "\n";
+    for (std::size_t i = 0; i < law.u.size(); ++i)
+      os << "u[" << i + 1 << "] = " << to_string(with_lets(law.u[i], lets)) << "\n";
     os << "closed loop = target: " << yes_by(law.closed_loop_verified, law.verified_by) << "\n";
     os << "equilibrium: " << (e.assignable ? "assigned" : "not assigned");
     if (!e.reason.empty()) os << " (" << e.reason << ")";

@@ -117,7 +117,7 @@ std::string latex_function(const std::string& n) {
 
 class Printer {
  public:
-  explicit Printer(Style s) : style_(s), latex_(s == Style::latex) {}
+  explicit Printer(Style s, const TexNames* names = nullptr) : style_(s), latex_(s == Style::latex), names_(names) {}
 
   std::string str(const GiNaC::ex& e, int context = 0) {
     auto [neg, a] = split_sign(e);
@@ -168,7 +168,7 @@ class Printer {
     if (GiNaC::is_a<GiNaC::numeric>(e)) return number(GiNaC::ex_to<GiNaC::numeric>(e), context);
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
       const std::string& n = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
-      return latex_ ? tex_name(n) : n;
+      return latex_ ? tex(n) : n;
     }
     if (e == GiNaC::Pi) {
       switch (style_) {
@@ -211,7 +211,7 @@ class Printer {
     if (!latex_) return n + "(" + args + ")";
     if (n == "exp") return "e^{" + args + "}";
     if (n == "abs") return "\\left|" + args + "\\right|";
-    std::string head = is_builtin(n) ? latex_function(n) : tex_name(n);
+    std::string head = is_builtin(n) ? latex_function(n) : tex(n);
     return head + "\\left(" + args + "\\right)";
   }
 
@@ -227,7 +227,7 @@ class Printer {
     for (std::size_t i = 0; i < e.nops(); ++i) args += (i ? ", " : "") + str(e.op(i));
     for (std::size_t i = 0; i < by.size(); ++i) indices += (i ? "," : "") + std::to_string(by[i] + 1);
     if (!latex_) return "diff(" + n + ", " + replace_commas(indices) + ")(" + args + ")";
-    const std::string head = tex_name(n);
+    const std::string head = tex(n);
     if (e.nops() == 1)
       return head + (by.size() <= 3 ? std::string(by.size(), '\'') : "^{(" + std::to_string(by.size()) + ")}") +
              "\\left(" + args + "\\right)";
@@ -335,6 +335,12 @@ class Printer {
     return s;
   }
 
+  std::string tex(const std::string& n) const {
+    if (names_)
+      if (auto it = names_->find(n); it != names_->end()) return it->second;
+    return tex_name(n);
+  }
+
   bool code() const { return style_ == Style::c || style_ == Style::python || style_ == Style::matlab; }
 
   // Integers: in C as doubles (1.0), so that no division is integer division.
@@ -346,6 +352,7 @@ class Printer {
 
   Style style_;
   bool latex_;
+  const TexNames* names_ = nullptr;
 };
 
 bool add_leads_with_minus(const GiNaC::ex& e) {
@@ -357,6 +364,7 @@ bool add_leads_with_minus(const GiNaC::ex& e) {
 }  // namespace
 
 std::string print(const GiNaC::ex& e, Style style) { return Printer(style).str(e); }
+std::string print_latex(const GiNaC::ex& e, const TexNames& names) { return Printer(Style::latex, &names).str(e); }
 
 bool leading_minus(const GiNaC::ex& e) {
   if (GiNaC::is_a<GiNaC::add>(e)) return add_leads_with_minus(e);

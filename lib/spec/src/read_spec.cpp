@@ -58,7 +58,7 @@ constexpr std::size_t kMaxExpanded = 1 << 20;
 using Keys = std::vector<std::string>;
 
 const Keys kTopKeys = {"name", "title", "source", "parameters", "assume", "let", "unknowns",
-                       "states", "H", "J", "R", "g", "design", "mechanical", "pde", "expect"};
+                       "states", "H", "J", "R", "g", "design", "mechanical", "pde", "expect", "latex"};
 const Keys kMechanicalKeys = {"q", "p", "M", "V", "G"};
 const Keys kPdeKeys = {"variables", "unknown", "equations"};
 const Keys kEquationKeys = {"coefficients", "rhs"};
@@ -424,6 +424,18 @@ class Reader {
 
     if (has("design")) read_design(top.at("design"));
     if (has("expect")) read_expect(top.at("expect"));
+    if (has("latex")) read_latex(top.at("latex"));
+  }
+
+  // latex: name -> LaTeX, for the declared names (checked after every declaration).
+  void read_latex(const Entry& e) {
+    for (auto& l : entries(e.value, e.path, "latex", nullptr)) {
+      if (!spec_.symbols.find(l.key))
+        throw errors::unknown_symbol(loc(l.key_node, l.path), l.key, closest(l.key, spec_.symbols.names()));
+      const std::string tex = scalar(l.value, l.path, "the LaTeX of '" + l.key + "'");
+      if (tex.empty()) throw errors::bad_value(loc(l.value, l.path), fmt::format("the LaTeX of '{}' is empty", l.key));
+      spec_.latex[l.key] = tex;
+    }
   }
 
   void read_parameters(const Entry& e) {

@@ -7,6 +7,7 @@
 
 #include <ginac/ginac.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ enum class Style { input, latex, c, python, matlab };
 
 // The expression in the given style.
 std::string print(const GiNaC::ex& e, Style style = Style::input);
+// LaTeX with some names spelled as given (the spec's `latex:` map: name -> LaTeX); the others
+// as tex_name spells them (x1 -> x_{1}, theta -> \theta).
+using TexNames = std::map<std::string, std::string>;
+std::string print_latex(const GiNaC::ex& e, const TexNames& names);
 // "0, 1, -1/2": numbers in the input syntax, comma-separated.
 std::string print_numbers(const std::vector<GiNaC::numeric>& v);
 

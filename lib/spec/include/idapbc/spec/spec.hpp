@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "idapbc/core/error.hpp"
+#include "idapbc/expr/print.hpp"
 #include "idapbc/expr/symbol_table.hpp"
 
 namespace idapbc::spec {
@@ -89,6 +90,7 @@ struct Spec {
   std::vector<GiNaC::symbol> positive, nonzero;
   std::vector<UnknownFunction> unknowns;
   std::vector<std::pair<std::string, Expr>> lets;
+  expr::TexNames latex;  // name -> its LaTeX spelling (the `latex:` map)
 
   // Kind pch: dx/dt = (J - R) grad H + g u, design J_d, R_d.
   std::vector<GiNaC::symbol> states;

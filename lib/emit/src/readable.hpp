@@ -1,0 +1,25 @@
+// Readable forms of results for people and papers (internal to the emitters): the spec's `let`
+// names put back where their values occur. The expressions are equal, only written shorter.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <utility>
+#include <vector>
+
+#include "idapbc/spec/spec.hpp"
+
+namespace idapbc::emit {
+
+// The spec's lets as display symbols (named as in the spec) with their values, longest first.
+struct Lets {
+  std::vector<std::pair<GiNaC::symbol, GiNaC::ex>> values;
+  explicit Lets(const spec::Spec& s);
+  bool empty() const { return values.empty(); }
+};
+
+// e with every subexpression equal to a let's value (after expansion) written as its name, and
+// for a let that is a square root, every subexpression equal to its square as name^2.
+GiNaC::ex with_lets(const GiNaC::ex& e, const Lets& lets);
+
+}  // namespace idapbc::emit
