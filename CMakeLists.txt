@@ -105,7 +105,7 @@ idapbc_stage(control SOURCES lib/control/src/control.cpp lib/control/src/equilib
 idapbc_stage(simulate SOURCES lib/simulate/src/simulate.cpp
              DEPS idapbc::control Boost::headers)
 idapbc_stage(emit SOURCES lib/emit/src/json.cpp lib/emit/src/latex.cpp lib/emit/src/text.cpp
-             lib/emit/src/solution.cpp lib/emit/src/code.cpp lib/emit/src/names.cpp lib/emit/src/readable.cpp
+             lib/emit/src/solution.cpp lib/emit/src/code.cpp lib/emit/src/names.cpp lib/emit/src/readable.cpp lib/emit/src/display.cpp lib/emit/src/paper.cpp
              DEPS idapbc::simulate nlohmann_json::nlohmann_json)
 idapbc_stage(pipeline SOURCES lib/pipeline/src/pipeline.cpp
              DEPS idapbc::emit)

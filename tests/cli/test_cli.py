@@ -7,6 +7,7 @@ Usage: test_cli.py --idapbc BIN --specs DIR
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -144,12 +145,45 @@ class Cli(unittest.TestCase):
                 self.assertEqual(c.returncode, 0, (spec, c.stdout[-2000:]))
                 self.assertTrue(os.path.exists(os.path.join(d, "out.pdf")))
 
-    def test_latex_fragment_is_an_align(self):
+    def test_latex_fragment_is_displays(self):
         p = run("pdes", os.path.join(SPECS, "cable_planar.yaml"), "--format", "latex")
         self.assertEqual(p.returncode, 0)
-        self.assertTrue(p.stdout.startswith("\\begin{align}"))
+        self.assertTrue(p.stdout.startswith("\\begin{equation}"))
         self.assertIn("\\theta", p.stdout)
         self.assertNotIn("\\documentclass", p.stdout)
+        self.assertEqual(p.stdout.count("\\begin{"), p.stdout.count("\\end{"))
+
+    @unittest.skipUnless(shutil.which("pdflatex"), "pdflatex not installed")
+    def test_latex_fits_the_page(self):
+        # Issue 15: every shipped spec's document has no line more than 20 pt too wide, no
+        # GiNaC notation for derivatives, and the latex: map is used.
+        for spec in shipped():
+            with tempfile.TemporaryDirectory() as d:
+                tex = os.path.join(d, "out.tex")
+                p = run("solve", spec, "--format", "latex", "--standalone", "-o", tex)
+                self.assertIn(p.returncode, (0, 1), p.stderr)
+                text = open(tex).read()
+                self.assertNotIn("\\partial_{0}", text, spec)
+                self.assertNotIn("D[", text, spec)
+                c = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "out.tex"],
+                                   cwd=d, capture_output=True, text=True, timeout=120)
+                self.assertEqual(c.returncode, 0, (spec, c.stdout[-2000:]))
+                log = open(os.path.join(d, "out.log"), errors="replace").read()
+                worst = max([float(x) for x in re.findall(r"Overfull \\hbox \(([0-9.]+)pt too wide", log)] or [0])
+                self.assertLessEqual(worst, 20, (spec, worst))
+
+    def test_latex_map_spells_names(self):
+        spec = ("name: t\nstates: [x1, x2]\nparameters: {kk: 2}\nH: \"kk*x1^2/2 + x2^2/2\"\n"
+                "J: [[0, 1], [-1, 0]]\ng: [[0], [1]]\n"
+                "latex: {x1: \"\\\\lambda\", kk: \"k_{\\\\mathrm{s}}\"}\n")
+        p = run("solve", "-", "--format", "latex", stdin=spec)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("\\lambda", p.stdout)
+        self.assertIn("k_{\\mathrm{s}}", p.stdout)
+        self.assertNotIn("x_{1}", p.stdout)
+        p = run("pdes", "-", "--format", "latex", stdin=spec.replace("latex: {x1:", "latex: {x9:"))
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("error[unknown_symbol]", p.stderr)
 
     @unittest.skipUnless(shutil.which("pdflatex"), "pdflatex not installed")
     def test_solve_latex_standalone_compiles(self):

@@ -1,9 +1,15 @@
 // Readable forms (see readable.hpp).
 #include "readable.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <map>
+#include <optional>
+#include <string>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/print.hpp"
 
 namespace idapbc::emit {
 
@@ -63,6 +69,45 @@ ex with_lets(const ex& e, const Lets& lets) {
       patterns.push_back({v.op(0).expand(), GiNaC::pow(sym, 2), expr::tree_size(v.op(0))});
   }
   return rewrite(e, patterns);
+}
+
+namespace {
+
+void count(const ex& e, std::map<ex, std::size_t, GiNaC::ex_is_less>& seen) {
+  if (GiNaC::is_a<GiNaC::add>(e) || (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::add>(e.op(0)))) ++seen[e];
+  for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), seen);
+}
+
+}  // namespace
+
+std::vector<Abbreviation> abbreviate(std::vector<ex>& exprs, const spec::Spec& s, std::size_t max_count,
+                                     std::size_t min_length) {
+  std::vector<Abbreviation> out;
+  expr::SymbolTable names = s.symbols;  // a copy: w1, w2, ... never a spec name
+  for (std::size_t k = 0; k < max_count; ++k) {
+    std::map<ex, std::size_t, GiNaC::ex_is_less> seen;
+    for (const ex& e : exprs) count(e, seen);
+    // The largest saving, ties by text (never by GiNaC's order).
+    std::optional<std::pair<long, std::string>> best;
+    ex chosen;
+    for (const auto& [sub, n] : seen) {
+      if (n < 2) continue;
+      const std::string text = expr::print(sub);
+      if (text.size() < min_length) continue;
+      const long saving = static_cast<long>((text.size() - 2) * (n - 1)) - static_cast<long>(text.size());
+      if (saving <= 0) continue;
+      if (!best || saving > best->first || (saving == best->first && text < best->second)) {
+        best = std::make_pair(saving, text);
+        chosen = sub;
+      }
+    }
+    if (!best) break;
+    const GiNaC::symbol w = names.internal_symbol(fmt::format("w{}", k + 1));
+    for (ex& e : exprs) e = e.subs(chosen == w, GiNaC::subs_options::no_pattern);
+    for (auto& a : out) a.value = a.value.subs(chosen == w, GiNaC::subs_options::no_pattern);
+    out.push_back({w, chosen});
+  }
+  return out;
 }
 
 }  // namespace idapbc::emit

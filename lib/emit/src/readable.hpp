@@ -22,4 +22,15 @@ struct Lets {
 // for a let that is a square root, every subexpression equal to its square as name^2.
 GiNaC::ex with_lets(const GiNaC::ex& e, const Lets& lets);
 
+// Common subexpressions named: sums (and powers of sums) that occur at least twice in `exprs`
+// and print long, replaced by w1, w2, ... (names the spec does not use), the largest saving
+// first. `exprs` are rewritten in place; the definitions come back in the order introduced
+// (an earlier one may use a later name).
+struct Abbreviation {
+  GiNaC::symbol name;
+  GiNaC::ex value;
+};
+std::vector<Abbreviation> abbreviate(std::vector<GiNaC::ex>& exprs, const spec::Spec& s, std::size_t max_count = 12,
+                                     std::size_t min_length = 24);
+
 }  // namespace idapbc::emit

@@ -316,10 +316,16 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
          << (e.user_Phi     ? "    [from the spec]\n"
              : e.kappa_given ? "    [chosen: kappa = " + to_string(*e.kappa) + " from design.kappa]\n"
                              : "    [chosen: kappa = " + to_string(*e.kappa) + ", a power of ten by the conditioning of the Hessian]\n");
-    const Lets lets(sol.pfaffian.matching.model.spec);
-    os << "H_d = " << to_string(with_lets(law.H_d, lets)) << "\n";
-    for (std::size_t i = 0; i < law.u.size(); ++i)
-      os << "u[" << i + 1 << "] = " << to_string(with_lets(law.u[i], lets)) << "\n";
+    // For people: the spec's let names, and long subexpressions that repeat named (the JSON
+    // gives every expression in full).
+    const spec::Spec& sp = sol.pfaffian.matching.model.spec;
+    const Lets lets(sp);
+    std::vector<GiNaC::ex> shown{with_lets(law.H_d, lets)};
+    for (const auto& u : law.u) shown.push_back(with_lets(u, lets));
+    const auto where = abbreviate(shown, sp);
+    os << "H_d = " << to_string(shown[0]) << "\n";
+    for (std::size_t i = 0; i < law.u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(shown[i + 1]) << "\n";
+    for (const auto& w : where) os << "  where " << w.name.get_name() << " = " << to_string(w.value) << "\n";
     os << "closed loop = target: " << yes_by(law.closed_loop_verified, law.verified_by) << "\n";
     os << "equilibrium: " << (e.assignable ? "assigned" : "not assigned");
     if (!e.reason.empty()) os << " (" << e.reason << ")";
@@ -342,55 +348,6 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
   if (limit != Stage::none)
     os << "time limit reached in the " << name(limit) << " stage; what was found before it is shown\n";
   os << fmt::format("time: {:.1f} ms\n", sol.milliseconds);
-  return os.str();
-}
-
-std::string solution_latex(const solution::Solution& sol, bool standalone,
-                           const std::optional<control::Controller>& c) {
-  std::ostringstream os;
-  std::string pdes = pdes_latex(sol.pfaffian, standalone);
-  std::size_t end = pdes.rfind("\\end{document}");
-  os << (end == std::string::npos ? pdes : pdes.substr(0, end));
-  for (const auto& s : sol.solutions) {
-    if (s.invariants.empty() && !s.particular && !s.obstruction) continue;
-    os << "\\begin{align}\n";
-    std::vector<std::string> lines;
-    for (std::size_t k = 0; k < s.invariants.size(); ++k)
-      lines.push_back(fmt::format("  \\xi_{{{}}} &= {}", k + 1, to_latex(s.invariants[k].value)));
-    const std::string u = expr::tex_name(s.unknown.get_name());
-    if (s.particular) lines.push_back(fmt::format("  {}^{{p}} &= {}", u, to_latex(*s.particular)));
-    if (s.obstruction) lines.push_back(fmt::format("  \\text{{obstruction}} &= {}", to_latex(*s.obstruction)));
-    if (found(s))
-      lines.push_back(fmt::format("  {} &= {}", s.implicit ? "0" : u,
-                                  s.implicit ? solution::general_solution(s, expr::Style::latex).substr(0, solution::general_solution(s, expr::Style::latex).size() - 4)
-                                             : solution::general_solution(s, expr::Style::latex)));
-    for (std::size_t k = 0; k < lines.size(); ++k) os << lines[k] << (k + 1 < lines.size() ? " \\\\\n" : "\n");
-    os << "\\end{align}\n";
-  }
-  if (c && !c->general.u.empty()) {
-    const control::Law& law = c->law();
-    std::vector<std::string> lines;
-    if (c->chosen && c->equilibrium.Phi) lines.push_back("  \\Phi &= " + to_latex(*c->equilibrium.Phi));
-    if (c->design_choice)
-      for (const auto& [sym, val] : c->design_choice->values)
-        lines.push_back("  " + to_latex(sym) + " &= " + to_latex(val));
-    lines.push_back("  H_{d} &= " + to_latex(law.H_d));
-    for (std::size_t i = 0; i < law.u.size(); ++i)
-      lines.push_back(fmt::format("  u_{{{}}} &= {}", i + 1, to_latex(law.u[i])));
-    os << "\\begin{align}\n";
-    for (std::size_t k = 0; k < lines.size(); ++k) os << lines[k] << (k + 1 < lines.size() ? " \\\\\n" : "\n");
-    os << "\\end{align}\n";
-    const auto& e = c->equilibrium;
-    if (!e.conditions.empty()) {
-      os << "$x^*$ is a strict minimum of $H_d$ for some $\\Phi$ only if\n\\begin{align}\n";
-      for (std::size_t k = 0; k < e.conditions.size(); ++k)
-        os << "  " << to_latex(e.conditions[k].expression) << " &"
-           << (e.conditions[k].relation == control::Condition::Relation::zero ? "= 0" : "> 0")
-           << (k + 1 < e.conditions.size() ? " \\\\\n" : "\n");
-      os << "\\end{align}\n";
-    }
-  }
-  if (standalone) os << "\\end{document}\n";
   return os.str();
 }
 

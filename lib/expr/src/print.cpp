@@ -128,24 +128,28 @@ class Printer {
     return body(e, context);
   }
 
+  struct Term {
+    int deg;
+    bool neg;
+    std::string text;
+    GiNaC::ex value;  // without its sign
+  };
   // Terms of a sum in canonical order, with their signs.
-  std::vector<std::pair<bool, std::string>> terms(const GiNaC::ex& e) {
-    struct T {
-      int deg;
-      bool neg;
-      std::string text;
-    };
-    std::vector<T> ts;
+  std::vector<Term> sorted_terms(const GiNaC::ex& e) {
+    std::vector<Term> ts;
     for (std::size_t i = 0; i < e.nops(); ++i) {
       auto [neg, a] = split_sign(e.op(i));
-      ts.push_back({degree(a), neg, body(a, kAdd)});
+      ts.push_back({degree(a), neg, body(a, kAdd), a});
     }
-    std::sort(ts.begin(), ts.end(), [](const T& x, const T& y) {
+    std::sort(ts.begin(), ts.end(), [](const Term& x, const Term& y) {
       if (x.deg != y.deg) return x.deg > y.deg;
       return natural_less(x.text, y.text);
     });
+    return ts;
+  }
+  std::vector<std::pair<bool, std::string>> terms(const GiNaC::ex& e) {
     std::vector<std::pair<bool, std::string>> out;
-    for (auto& t : ts) out.emplace_back(t.neg, t.text);
+    for (auto& t : sorted_terms(e)) out.emplace_back(t.neg, t.text);
     return out;
   }
 
@@ -365,6 +369,18 @@ bool add_leads_with_minus(const GiNaC::ex& e) {
 
 std::string print(const GiNaC::ex& e, Style style) { return Printer(style).str(e); }
 std::string print_latex(const GiNaC::ex& e, const TexNames& names) { return Printer(Style::latex, &names).str(e); }
+
+std::vector<std::pair<bool, GiNaC::ex>> printed_terms(const GiNaC::ex& sum, const TexNames& names) {
+  std::vector<std::pair<bool, GiNaC::ex>> out;
+  for (auto& t : Printer(Style::latex, &names).sorted_terms(sum)) out.push_back(printed_sign(t.neg ? -t.value : t.value));
+  return out;
+}
+
+std::pair<bool, GiNaC::ex> printed_sign(const GiNaC::ex& e) {
+  auto [neg, a] = split_sign(e);
+  // split_sign gives a number's absolute value but a product or power as it is.
+  return {neg, neg && !GiNaC::is_a<GiNaC::numeric>(e) ? GiNaC::ex(-a) : a};
+}
 
 bool leading_minus(const GiNaC::ex& e) {
   if (GiNaC::is_a<GiNaC::add>(e)) return add_leads_with_minus(e);

@@ -24,6 +24,11 @@ std::string print(const GiNaC::ex& e, Style style = Style::input);
 // as tex_name spells them (x1 -> x_{1}, theta -> \theta).
 using TexNames = std::map<std::string, std::string>;
 std::string print_latex(const GiNaC::ex& e, const TexNames& names);
+// For layouts that break a printed sum across lines: its terms in the order print_latex writes
+// them, each as (negative, the term without its sign); and a term's sign as the printer splits
+// it off (a sum factor with its canonical sign counts: -(a - b)*x).
+std::vector<std::pair<bool, GiNaC::ex>> printed_terms(const GiNaC::ex& sum, const TexNames& names);
+std::pair<bool, GiNaC::ex> printed_sign(const GiNaC::ex& e);
 // "0, 1, -1/2": numbers in the input syntax, comma-separated.
 std::string print_numbers(const std::vector<GiNaC::numeric>& v);
 
