@@ -172,6 +172,26 @@ class Cli(unittest.TestCase):
                 worst = max([float(x) for x in re.findall(r"Overfull \\hbox \(([0-9.]+)pt too wide", log)] or [0])
                 self.assertLessEqual(worst, 20, (spec, worst))
 
+    def test_printed_results_stay_short(self):
+        # Issue 15: with the spec's let names and the repeated subexpressions named, u and H_d
+        # print short (cable_planar's u was 2 KB, pendubot's 4.4 KB); the JSON keeps them whole
+        # (and equal: check_solution.py re-derives them).
+        worst = {}
+        for spec in shipped():
+            text = run("solve", spec).stdout
+            lines = [l for l in text.splitlines() if l.startswith(("u[", "H_d =", "  where "))]
+            worst[os.path.basename(spec)] = max([len(l) for l in lines] or [0])
+        self.assertLess(worst["cable_planar.yaml"], 1000, worst)
+        for spec, n in worst.items():
+            self.assertLess(n, 2000, (spec, worst))
+        self.assertIn("where w1 = ", run("solve", os.path.join(SPECS, "pendubot.yaml")).stdout)
+
+    def test_generated_code_says_what_xi_and_x_star_are(self):
+        code = run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--format", "python").stdout
+        self.assertIn("where the invariants are", code)
+        self.assertRegex(code, r"\n  xi1 = beta\*c0\*log\(x1\) \+ beta\*x1 \+ x3\n")
+        self.assertIn("x* (the assigned equilibrium, a strict minimum of H_d): x1 = x1s;", code)
+
     def test_latex_map_spells_names(self):
         spec = ("name: t\nstates: [x1, x2]\nparameters: {kk: 2}\nH: \"kk*x1^2/2 + x2^2/2\"\n"
                 "J: [[0, 1], [-1, 0]]\ng: [[0], [1]]\n"
