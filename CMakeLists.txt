@@ -102,7 +102,7 @@ idapbc_stage(control SOURCES lib/control/src/control.cpp lib/control/src/equilib
              lib/control/src/definite.cpp lib/control/src/dense.cpp lib/control/src/landscape.cpp
              lib/control/src/tune.cpp lib/control/src/conditions.cpp
              DEPS idapbc::solution)
-idapbc_stage(simulate SOURCES lib/simulate/src/simulate.cpp
+idapbc_stage(simulate SOURCES lib/simulate/src/simulate.cpp lib/simulate/src/figure.cpp
              DEPS idapbc::control Boost::headers)
 idapbc_stage(emit SOURCES lib/emit/src/json.cpp lib/emit/src/latex.cpp lib/emit/src/text.cpp
              lib/emit/src/solution.cpp lib/emit/src/code.cpp lib/emit/src/names.cpp lib/emit/src/readable.cpp lib/emit/src/display.cpp lib/emit/src/paper.cpp

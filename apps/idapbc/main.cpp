@@ -35,6 +35,7 @@ struct Options {
   std::string format = "text";
   std::string output;
   bool standalone = false;
+  bool no_pdf = false;  // report
   double timeout = 60;
   std::string emit = "controller";  // solve: the last stage to run
   std::string expire_at;             // tests: the stage that starts with its time limit passed
@@ -234,6 +235,50 @@ int run_simulate(const Options& o) {
   return sim.converged && sim.H_d_decreasing ? code(ExitCode::ok) : code(ExitCode::not_solved);
 }
 
+// `idapbc report SPEC`: the whole story in one LaTeX document (emit::report_latex), with the
+// simulation's figure when there is a certified controller, and the PDF when pdflatex is on
+// the PATH (run in the document's directory).
+std::string shell_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int run_report(const Options& o) {
+  Watchdog watchdog(o.timeout, o);
+  const auto source = idapbc::spec::read_source(o.spec);
+  idapbc::Deadline deadline(o.timeout);
+  const auto result = idapbc::pipeline::run_solve(source, deadline, true);
+  const auto& sol = result.solution;
+  for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
+  std::optional<idapbc::simulate::Simulation> sim;
+  const auto& c = result.controller;
+  if (result.limit == idapbc::Stage::none && c && c->chosen) {
+    try {
+      sim = idapbc::simulate::simulate(sol, *c, idapbc::simulate::Options{}, deadline);
+    } catch (const idapbc::Timeout&) {
+      std::cerr << errors::time_limit_in_simulation({o.spec, 0, 0, ""}, o.timeout).format() << "\n";
+      return code(ExitCode::timeout);
+    }
+  }
+  const std::string name = sol.pfaffian.matching.model.spec.name;
+  const std::string path = o.output.empty() || o.output == "-" ? name + "_report.tex" : o.output;
+  write_file(path, idapbc::emit::report_latex(sol, c, sim ? &*sim : nullptr));
+  std::cout << "wrote " << path << "\n";
+  if (!o.no_pdf && std::system("command -v pdflatex > /dev/null 2>&1") == 0) {
+    const auto slash = path.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+    const std::string file = slash == std::string::npos ? path : path.substr(slash + 1);
+    const std::string cmd = "cd " + shell_quoted(dir) + " && pdflatex -interaction=nonstopmode -halt-on-error " +
+                            shell_quoted(file) + " > /dev/null 2>&1";
+    const std::string pdf = path.substr(0, path.size() - (path.size() > 4 && path.compare(path.size() - 4, 4, ".tex") == 0 ? 4 : 0)) + ".pdf";
+    if (std::system(cmd.c_str()) == 0) std::cout << "wrote " << pdf << "\n";
+    else std::cerr << errors::cannot_write({path, 0, 0, ""}, "the PDF (pdflatex failed; see the .log next to it)").format() << "\n";
+  }
+  if (result.limit != idapbc::Stage::none) return code(ExitCode::timeout);
+  return result.complete(true) ? code(ExitCode::ok) : code(ExitCode::not_solved);
+}
+
 // The address space is capped so that no input can exhaust the machine: an
 // allocation beyond it fails (std::bad_alloc, reported as error[memory]).
 // Not under AddressSanitizer, which reserves terabytes of address space.
@@ -302,6 +347,16 @@ int main(int argc, char** argv) {
   sim->add_option("--svg", o.svg, "Plot of the states and H_d (default NAME_sim.svg)");
   sim->add_option("--timeout", o.timeout, "Stop after SECONDS (exit 3)")->check(CLI::NonNegativeNumber);
 
+  CLI::App* report = app.add_subcommand(
+      "report", "One LaTeX document (and its PDF when pdflatex is there): model, PDEs, solution, controller, "
+                "certificate, simulation");
+  report->add_option("spec", o.spec, "Spec file (YAML or JSON); '-' reads standard input")->required();
+  report->add_option("-o,--output", o.output, "The document (default NAME_report.tex)");
+  report->add_flag("--no-pdf", o.no_pdf, "Do not run pdflatex");
+  report->add_option("--timeout", o.timeout, "Stop after SECONDS (exit 3)")->check(CLI::NonNegativeNumber);
+  report->add_option("--memory-limit", o.memory_mib, "Address-space limit in MiB (default 2048; 0: none)")
+      ->check(CLI::NonNegativeNumber);
+
   idapbc::cli::BatchOptions bo;
   CLI::App* batch = app.add_subcommand(
       "batch", "Solve many specs, each in its own process: progress, summary table, JUnit XML");
@@ -328,6 +383,7 @@ int main(int argc, char** argv) {
     if (pdes->parsed()) return run_pdes(o);
     if (solve->parsed()) return run_solve(o);
     if (sim->parsed()) return run_simulate(o);
+    if (report->parsed()) return run_report(o);
     if (batch->parsed()) {
       char self[4096];
       ssize_t len = ::readlink("/proc/self/exe", self, sizeof self - 1);

@@ -265,8 +265,22 @@ class Cli(unittest.TestCase):
             rows = open(os.path.join(d, "cable_planar_sim.csv")).read().splitlines()
             self.assertEqual(rows[0], "t,x,y,theta,p1,p2,p3,H_d,u1,u2")
             self.assertGreater(len(rows), 100)
-            self.assertEqual(ET.parse(os.path.join(d, "cable_planar_sim.svg")).getroot().tag,
-                             "{http://www.w3.org/2000/svg}svg")
+            root = ET.parse(os.path.join(d, "cable_planar_sim.svg")).getroot()
+            self.assertEqual(root.tag, "{http://www.w3.org/2000/svg}svg")
+            # Issue 15: one panel per state, then H_d and each input; x* dashed in the states'.
+            ns = "{http://www.w3.org/2000/svg}"
+            panels = [g for g in root.iter(ns + "g") if g.get("class") == "panel"]
+            self.assertEqual([g.get("data-column") for g in panels],
+                             ["x", "y", "theta", "p1", "p2", "p3", "H_d", "u1", "u2"])
+            for g in panels:
+                self.assertEqual(len([l for l in g.iter(ns + "polyline") if l.get("class") == "series"]), 1)
+                targets = [l for l in g.iter(ns + "line") if l.get("class") == "target"]
+                self.assertEqual(len(targets), 0 if g.get("data-column") in ("H_d", "u1", "u2") else 1)
+                self.assertGreater(len(list(g.iter(ns + "text"))), 2)  # tick labels and the axis label
+            # The time axis covers the transient, not the whole run.
+            last_tick = max(float(t.text) for t in panels[0].iter(ns + "text")
+                            if t.get("text-anchor") == "middle" and t.text.replace(".", "").isdigit())
+            self.assertLess(last_tick, 60)
 
     def test_tune_chooses_certifies_and_simulates(self):
         # Issue 13: the shipped maglev as written is not assignable; with c3 tuned it is, and
@@ -314,6 +328,24 @@ class Cli(unittest.TestCase):
         a2 = j["design_choice"]["values"]["a2"]
         self.assertLess(a2 * a2, 3.0 * 2.0)  # M_d = [[3, a2], [a2, 2]] positive definite
         self.assertTrue(j["kinetic"]["M_d_positive_at_equilibrium"])
+
+    def test_report_is_one_document(self):
+        with tempfile.TemporaryDirectory() as d:
+            p = run("report", os.path.join(SPECS, "maglev_tune.yaml"), "-o", os.path.join(d, "r.tex"), "--no-pdf")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("wrote " + os.path.join(d, "r.tex"), p.stdout)
+            text = open(os.path.join(d, "r.tex")).read()
+            for part in ("The system", "Matching PDEs", "Integrable combinations", "curl test", "Solution",
+                         "Controller", "Equilibrium", "Simulation", "\\begin{picture}", "\\end{document}"):
+                self.assertIn(part, text)
+            if shutil.which("pdflatex"):
+                p = run("report", os.path.join(SPECS, "pendubot.yaml"), "-o", os.path.join(d, "p.tex"))
+                self.assertEqual(p.returncode, 1, p.stderr)  # not assignable: no simulation, still a report
+                self.assertIn("wrote " + os.path.join(d, "p.pdf"), p.stdout)
+                log = open(os.path.join(d, "p.log"), errors="replace").read()
+                worst = max([float(x) for x in re.findall(r"Overfull \\hbox \(([0-9.]+)pt too wide", log)] or [0])
+                self.assertLessEqual(worst, 20)
+                self.assertNotIn("\\begin{picture}", open(os.path.join(d, "p.tex")).read())
 
     def test_simulate_bad_x0_is_a_usage_error(self):
         with tempfile.TemporaryDirectory() as d:

@@ -251,7 +251,7 @@ std::string Displays::fraction(const std::string& top, const ex& bottom) {
 
 std::string Displays::entry(const ex& e) {
   const std::string t = tex(e);
-  return width(t) > line_ * 0.25 ? tex(named(e)) : t;
+  return width(t) > line_ * 0.35 ? tex(named(e)) : t;
 }
 
 std::string Displays::where() {

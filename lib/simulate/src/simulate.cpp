@@ -194,44 +194,4 @@ std::string csv(const Simulation& s) {
   return os.str();
 }
 
-std::string svg(const Simulation& s, const std::string& title) {
-  const double W = 800, H = 560, left = 70, right = 150, top = 40, gap = 50;
-  const double ph = (H - top - gap - 40) / 2, pw = W - left - right;
-  const std::size_t n = s.x_star.size();
-  static const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-  std::ostringstream os;
-  os << fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"sans-serif\" font-size=\"12\">\n", W, H);
-  os << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  os << fmt::format("<text x=\"{}\" y=\"22\" font-size=\"15\">{}</text>\n", left, title);
-  auto panel = [&](double y0, const std::vector<std::size_t>& cols, const std::string& label) {
-    double lo = 1e300, hi = -1e300;
-    for (const auto& r : s.rows)
-      for (auto c : cols) lo = std::min(lo, r[c]), hi = std::max(hi, r[c]);
-    if (!(hi > lo)) hi = lo + 1;
-    const double t1 = std::max(s.t_reached, 1e-12);
-    auto X = [&](double t) { return left + pw * t / t1; };
-    auto Y = [&](double v) { return y0 + ph * (1 - (v - lo) / (hi - lo)); };
-    os << fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", left, y0, pw, ph);
-    os << fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.4g}</text>\n", left - 5, y0 + 10, hi);
-    os << fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.4g}</text>\n", left - 5, y0 + ph, lo);
-    os << fmt::format("<text x=\"{}\" y=\"{}\">0</text>\n", left, y0 + ph + 15);
-    os << fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\">t = {:.4g}</text>\n", left + pw, y0 + ph + 15, t1);
-    for (std::size_t k = 0; k < cols.size(); ++k) {
-      const char* color = colors[k % 10];
-      os << fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\" points=\"", color);
-      for (const auto& r : s.rows) os << fmt::format("{:.2f},{:.2f} ", X(r[0]), Y(r[cols[k]]));
-      os << "\"/>\n";
-      os << fmt::format("<text x=\"{}\" y=\"{}\" fill=\"{}\">{}</text>\n", left + pw + 10, y0 + 14 + 16 * k, color,
-                        cols.size() == 1 ? label : s.columns[cols[k]]);
-    }
-  };
-  std::vector<std::size_t> states;
-  for (std::size_t i = 0; i < n; ++i) states.push_back(i + 1);
-  panel(top, states, "states");
-  panel(top + ph + gap, {n + 1}, "H_d");
-  os << "</svg>\n";
-  return os.str();
-}
-
 }  // namespace idapbc::simulate

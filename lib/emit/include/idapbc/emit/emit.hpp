@@ -46,4 +46,10 @@ std::string solution_text(const solution::Solution& s,
 std::string solution_latex(const solution::Solution& s, bool standalone,
                            const std::optional<control::Controller>& c = std::nullopt);
 
+// `idapbc report`: one standalone document with the system, the matching PDEs, their Pfaffian
+// systems and the combinations used (with their curl test values), the solution, H_d and u,
+// the equilibrium's certificate, and (with `sim`) the simulation's figure.
+std::string report_latex(const solution::Solution& s, const std::optional<control::Controller>& c,
+                         const simulate::Simulation* sim);
+
 }  // namespace idapbc::emit

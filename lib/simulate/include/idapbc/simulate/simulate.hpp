@@ -42,7 +42,13 @@ Simulation simulate(const solution::Solution& s, const control::Controller& c, c
                     const Deadline& deadline);
 
 std::string csv(const Simulation& s);
-// States (top) and H_d (bottom) over time, as a standalone SVG image.
+// The figure of a simulation (figure.cpp): one panel per state (x* dashed), then H_d and each
+// input, with axes, ticks and a grid, over the transient (up to 1.5 times the time after which
+// the distance to x* stays below 1% of the initial one, the whole run if it never does).
+// As a standalone SVG image, and as a LaTeX picture (no package needed) for the report.
 std::string svg(const Simulation& s, const std::string& title);
+std::string latex_figure(const Simulation& s, const std::vector<std::string>& tex_columns);
+// The time span the figure shows.
+double shown_span(const Simulation& s);
 
 }  // namespace idapbc::simulate
