@@ -219,16 +219,18 @@ int run_simulate(const Options& o) {
     return code(ExitCode::timeout);
   }
   const std::string name = sol.pfaffian.matching.model.spec.name;
-  write_file(o.csv.empty() ? name + "_sim.csv" : o.csv, idapbc::simulate::csv(sim));
-  write_file(o.svg.empty() ? name + "_sim.svg" : o.svg,
-             idapbc::simulate::svg(sim, name + ": closed loop from a perturbation of x*"));
+  const std::string csv_path = o.csv.empty() ? name + "_sim.csv" : o.csv;
+  const std::string svg_path = o.svg.empty() ? name + "_sim.svg" : o.svg;
+  write_file(csv_path, idapbc::simulate::csv(sim));
+  write_file(svg_path, idapbc::simulate::svg(sim, name + ": closed loop from a perturbation of x*"));
   std::string text;
   if (o.format == "json") {
     auto j = idapbc::emit::solution_json(sol, c);
     j["simulation"] = idapbc::emit::simulation_json(sim);
+    j["simulation"]["files"] = {{"csv", csv_path}, {"svg", svg_path}};
     text = j.dump(2);
   } else {
-    text = idapbc::emit::simulation_text(sim);
+    text = idapbc::emit::simulation_text(sim) + "wrote " + csv_path + " and " + svg_path + "\n";
   }
   int rc = write_output(o, text);
   if (rc != 0) return rc;
