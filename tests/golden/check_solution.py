@@ -853,6 +853,26 @@ class ControllerCheck:
         self.P = spec.parser
         self.phi = sp.Function("Phi")
         self._grads = {}
+        self.use_design_choice()
+
+    def use_design_choice(self):
+        """design.tune: the tool's chosen values replace the written ones (every later output
+        uses them); each must be a tuned parameter inside its box."""
+        choice = self.result.get("design_choice")
+        if not choice:
+            return
+        tune = (self.cs.design.get("tune") or {}) if isinstance(self.cs.design, dict) else {}
+        for name, text in choice.get("exact", {}).items():
+            value = sp.Rational(sp.nsimplify(text, rational=True))
+            sym = self.P.symbol(str(name))
+            if name in tune:
+                lo, hi = (sp.nsimplify(str(b), rational=True) for b in tune[name])
+                if not (lo <= value <= hi):
+                    raise Fail(f"design_choice: {name} = {text} is outside its box [{lo}, {hi}]")
+            elif sym not in self.cs.values and name != "C" and not name.startswith("C_"):
+                raise Fail(f"design_choice: {name} is neither tuned nor M_d's family constant")
+            if sym in self.cs.values or name in tune:
+                self.cs.values[sym] = value
 
     # -- helpers
     def parse(self, text, where, extra=None):

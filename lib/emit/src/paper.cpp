@@ -159,11 +159,11 @@ void controller_part(std::ostringstream& os, Paper& p, const solution::Solution&
     os << "Design constants chosen by the search (margin " << fmt::format("{:.3g}", c.design_choice->margin)
        << "): $" << fmt::format("{}", fmt::join(parts, ",\\ ")) << "$.\n";
   }
-  if (c.chosen && e.Phi) os << p.d.equation("\\Phi", *e.Phi);
+  if (c.chosen && e.Phi) os << p.d.equation("\\Phi", shortest(*e.Phi));
   // The let names and the repeated subexpressions, shared by H_d and u.
   const Lets lets(p.spec);
-  std::vector<ex> shown{with_lets(law.H_d, lets)};
-  for (const auto& u : law.u) shown.push_back(with_lets(u, lets));
+  std::vector<ex> shown{shortest(with_lets(law.H_d, lets))};
+  for (const auto& u : law.u) shown.push_back(shortest(with_lets(u, lets)));
   const auto abbreviations = abbreviate(shown, p.spec);
   os << p.d.equation("H_{d}", shown[0]);
   for (std::size_t i = 0; i < law.u.size(); ++i) os << p.d.equation(fmt::format("u_{{{}}}", i + 1), shown[i + 1]);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
 #include "idapbc/expr/print.hpp"
 
 namespace idapbc::emit {
@@ -73,12 +74,48 @@ ex with_lets(const ex& e, const Lets& lets) {
 
 namespace {
 
+ex canonical_radicals(const ex& e);
+
+struct Radicals : GiNaC::map_function {
+  ex operator()(const ex& x) override { return canonical_radicals(x); }
+};
+
+ex canonical_radicals(const ex& e) {
+  if (e.nops() == 0) return e;
+  Radicals again;
+  ex r = e.map(again);
+  if (GiNaC::is_a<GiNaC::power>(r) && GiNaC::is_a<GiNaC::numeric>(r.op(1)) &&
+      !GiNaC::ex_to<GiNaC::numeric>(r.op(1)).is_integer() && expr::tree_size(r.op(0), 200) < 200) {
+    if (auto f = expr::cas_attempt([&] { return GiNaC::factor(GiNaC::expand(r.op(0))); }))
+      return GiNaC::pow(*f, r.op(1));
+  }
+  return r;
+}
+
 void count(const ex& e, std::map<ex, std::size_t, GiNaC::ex_is_less>& seen) {
   if (GiNaC::is_a<GiNaC::add>(e) || (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::add>(e.op(0)))) ++seen[e];
   for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), seen);
 }
 
 }  // namespace
+
+ex shortest(const ex& e) {
+  std::vector<ex> forms{e};
+  if (auto r = expr::cas_attempt([&] { return canonical_radicals(e); })) forms.push_back(*r);
+  forms.push_back(GiNaC::collect_common_factors(forms.back()));
+  if (expr::tree_size(e, 300) < 300)
+    if (auto n = expr::cas_attempt([&] { return GiNaC::normal(forms.back()); })) {
+      forms.push_back(*n);
+      if (auto f = expr::cas_attempt([&] { return GiNaC::factor(*n); })) forms.push_back(*f);
+    }
+  ex best = e;
+  std::size_t length = expr::print(e).size();
+  for (const ex& f : forms) {
+    const std::size_t l = expr::print(f).size();
+    if (l < length) best = f, length = l;
+  }
+  return best;
+}
 
 std::vector<Abbreviation> abbreviate(std::vector<ex>& exprs, const spec::Spec& s, std::size_t max_count,
                                      std::size_t min_length) {

@@ -22,6 +22,11 @@ struct Lets {
 // for a let that is a square root, every subexpression equal to its square as name^2.
 GiNaC::ex with_lets(const GiNaC::ex& e, const Lets& lets);
 
+// The shortest printed of a few equal forms of e (as it is, its common factors collected, and
+// when it is small its normal form and that factored), with every radical's argument in one
+// canonical form (factored, so that sqrt(2*(a + b)*c) and sqrt(2*a*c + 2*b*c) print alike).
+GiNaC::ex shortest(const GiNaC::ex& e);
+
 // Common subexpressions named: sums (and powers of sums) that occur at least twice in `exprs`
 // and print long, replaced by w1, w2, ... (names the spec does not use), the largest saving
 // first. `exprs` are rewritten in place; the definitions come back in the order introduced

@@ -204,10 +204,10 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
   if (c && !c->general.u.empty()) {
     const control::Law& law = c->law();
     const Lets lets(model.spec);
-    j["H_d"] = to_string(with_lets(law.H_d, lets));
+    j["H_d"] = to_string(shortest(with_lets(law.H_d, lets)));
     nlohmann::json cj;
     cj["u"] = nlohmann::json::array();
-    for (const auto& u : law.u) cj["u"].push_back(to_string(with_lets(u, lets)));
+    for (const auto& u : law.u) cj["u"].push_back(to_string(shortest(with_lets(u, lets))));
     cj["closed_loop_verified"] = law.closed_loop_verified;
     if (law.closed_loop_verified) cj["verified_by"] = name(law.verified_by);
     cj["Phi"] = c->equilibrium.Phi && c->chosen ? to_string(*c->equilibrium.Phi)
@@ -312,7 +312,7 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
       os << fmt::format("  [margin {:.4g}; {}]\n", c->design_choice->margin, c->design_choice->method);
     }
     if (c->chosen && e.Phi)
-      os << "Phi = " << to_string(*e.Phi)
+      os << "Phi = " << to_string(shortest(*e.Phi))
          << (e.user_Phi     ? "    [from the spec]\n"
              : e.kappa_given ? "    [chosen: kappa = " + to_string(*e.kappa) + " from design.kappa]\n"
                              : "    [chosen: kappa = " + to_string(*e.kappa) + ", a power of ten by the conditioning of the Hessian]\n");
@@ -320,8 +320,8 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
     // gives every expression in full).
     const spec::Spec& sp = sol.pfaffian.matching.model.spec;
     const Lets lets(sp);
-    std::vector<GiNaC::ex> shown{with_lets(law.H_d, lets)};
-    for (const auto& u : law.u) shown.push_back(with_lets(u, lets));
+    std::vector<GiNaC::ex> shown{shortest(with_lets(law.H_d, lets))};
+    for (const auto& u : law.u) shown.push_back(shortest(with_lets(u, lets)));
     const auto where = abbreviate(shown, sp);
     os << "H_d = " << to_string(shown[0]) << "\n";
     for (std::size_t i = 0; i < law.u.size(); ++i) os << "u[" << i + 1 << "] = " << to_string(shown[i + 1]) << "\n";

@@ -694,8 +694,20 @@ void check_json(const SourceText& src) {
   try {
     (void)nlohmann::json::parse(src.text);
   } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is one past the last character read: the end of the offending token; the error is
+    // located at its start (the opening quote of a string, the first character of a literal).
+    std::size_t at = e.byte > 0 ? std::min<std::size_t>(e.byte - 1, src.text.size()) : 0;
+    if (at < src.text.size() && src.text[at] == '"' && at > 0) {
+      std::size_t k = at - 1;
+      while (k > 0 && !(src.text[k] == '"' && src.text[k - 1] != '\\')) --k;
+      if (src.text[k] == '"') at = k;
+    } else {
+      while (at > 0 && at < src.text.size() && std::isalnum(static_cast<unsigned char>(src.text[at - 1])) &&
+             std::isalnum(static_cast<unsigned char>(src.text[at])))
+        --at;
+    }
     std::size_t line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < src.text.size(); ++i) {
+    for (std::size_t i = 0; i < at && i < src.text.size(); ++i) {
       if (src.text[i] == '\n') ++line, col = 1;
       else ++col;
     }
