@@ -93,7 +93,7 @@ idapbc_stage(pfaffian SOURCES lib/pfaffian/src/pfaffian.cpp
 idapbc_stage(integrals SOURCES lib/integrals/src/quadrature.cpp lib/integrals/src/ode.cpp
              lib/integrals/src/ansatz.cpp lib/integrals/src/first_integrals.cpp
              lib/integrals/src/multipliers.cpp lib/integrals/src/time_functions.cpp
-             lib/integrals/src/darboux.cpp
+             lib/integrals/src/darboux.cpp lib/integrals/src/linear.cpp
              DEPS idapbc::pfaffian)
 idapbc_stage(solution SOURCES lib/solution/src/solution.cpp lib/solution/src/mechanical.cpp
              lib/solution/src/instantiate.cpp

@@ -9,7 +9,7 @@ add_executable(unit_tests
   pfaffian/test_pfaffian.cpp
   integrals/test_quadrature.cpp integrals/test_ode.cpp integrals/test_ansatz.cpp
   integrals/test_multipliers.cpp integrals/test_time_functions.cpp
-  integrals/test_darboux.cpp
+  integrals/test_darboux.cpp integrals/test_linear.cpp expr/test_zero_rows.cpp
   solution/test_solution.cpp
   control/test_equilibrium.cpp control/test_definite.cpp control/test_design.cpp
   emit/test_emit.cpp emit/test_code.cpp emit/test_names.cpp)

@@ -14,6 +14,7 @@
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/print.hpp"
+#include "idapbc/expr/zero_rows.hpp"
 #include "idapbc/matching/matching.hpp"
 
 namespace idapbc::control {
@@ -92,23 +93,24 @@ std::vector<ex> invariants_of(const solution::Solved& s) {
 // Small expressions are simplified; large ones are left as derived.
 ex tidy(const ex& e) { return expr::tree_size(e, 400) < 400 ? GiNaC::normal(e) : e; }
 
+// The closed loop checked row by row with the evidence of expr::zero_evidence (rows of fewer
+// than 2000 nodes: the normal form, else 20 random points in 50 digits) or of
+// expr::numerically_zero (larger rows), the weakest kept; expr::rows_zero_evidence does the
+// same with less work (one point rejects first, the rows compiled once for the points).
 void verify(Law& c, const matrix& residual, const Deadline& deadline) {
+  std::vector<ex> rows;
+  for (unsigned i = 0; i < residual.rows(); ++i) rows.push_back(residual(i, 0));
+  deadline.check();
+  const auto ev = expr::rows_zero_evidence(rows, 2000, true, [&] { deadline.check(); });
   c.closed_loop_verified = true;
   c.verified_by = Evidence::symbolic;
-  for (unsigned i = 0; i < residual.rows(); ++i) {
-    deadline.check();
-    const ex& r = residual(i, 0);
-    std::optional<Evidence> ev;
-    if (expr::tree_size(r, 2000) < 2000)
-      ev = expr::zero_evidence(r);
-    else if (expr::numerically_zero(r))
-      ev = Evidence::numeric;
-    if (!ev) {
+  for (const auto& e : ev) {
+    if (!e) {
       c.closed_loop_verified = false;
       c.verified_by = Evidence::none;
       return;
     }
-    if (*ev == Evidence::numeric) c.verified_by = Evidence::numeric;
+    if (*e == Evidence::numeric) c.verified_by = Evidence::numeric;
   }
 }
 

@@ -3,10 +3,13 @@
 #include "idapbc/expr/builtins.hpp"
 
 #include "idapbc/expr/gave_up.hpp"
+#include "idapbc/expr/cse.hpp"
+#include "idapbc/expr/zero_rows.hpp"
 #include "idapbc/expr/print.hpp"
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <random>
@@ -173,6 +176,141 @@ std::optional<Evidence> zero_evidence(const GiNaC::ex& e) {
 }
 
 bool numerically_zero(const GiNaC::ex& e) { return e.is_zero() || numerically_zero_impl(e); }
+
+bool symbolically_zero(const GiNaC::ex& e) { return e.is_zero() || normal_form(e).is_zero(); }
+
+namespace {
+
+// Rows compiled once for evaluation at random points in the current precision: unknown
+// function calls (arguments in normal form) and symbols are the inputs, drawn like
+// RandomValues draws them; common subexpressions are temporaries, each evaluated once per point.
+class CompiledRows {
+ public:
+  explicit CompiledRows(const std::vector<GiNaC::ex>& rows) {
+    struct Calls : GiNaC::map_function {
+      std::map<GiNaC::ex, GiNaC::symbol, GiNaC::ex_is_less>& calls;
+      explicit Calls(std::map<GiNaC::ex, GiNaC::symbol, GiNaC::ex_is_less>& c) : calls(c) {}
+      GiNaC::ex operator()(const GiNaC::ex& e) override {
+        if (GiNaC::is_a<GiNaC::function>(e) && !is_builtin_function(e)) {
+          CallArgNormalizer norm;
+          const GiNaC::ex key = norm(e);
+          auto it = calls.find(key);
+          if (it == calls.end()) it = calls.emplace(key, GiNaC::symbol("call")).first;
+          return it->second;
+        }
+        return e.map(*this);
+      }
+    } replace(calls_);
+    std::vector<GiNaC::ex> plain;
+    for (const auto& r : rows) plain.push_back(replace(r));
+    GiNaC::exset calls;
+    for (const auto& r : plain) collect(r, symbols_, calls);
+    for (const auto& [c, s] : calls_) symbols_.erase(s);
+    program_ = common_subexpressions(plain);
+  }
+  // The rows' values at the next point (numbers, or whatever evalf leaves); throws at a pole.
+  std::vector<GiNaC::ex> next(const std::vector<std::size_t>& which) {
+    GiNaC::exmap v;
+    for (const auto& s : symbols_) v[s] = GiNaC::numeric(pick_(rng_), 1000).evalf();
+    for (const auto& [c, s] : calls_) v[s] = GiNaC::numeric(pick_(rng_), 1000).evalf();
+    for (const auto& [t, e] : program_.temporaries) v[t] = GiNaC::evalf(e.subs(v, GiNaC::subs_options::no_pattern));
+    std::vector<GiNaC::ex> out;
+    for (std::size_t k : which) out.push_back(GiNaC::evalf(program_.outputs[k].subs(v, GiNaC::subs_options::no_pattern)));
+    return out;
+  }
+
+ private:
+  std::map<GiNaC::ex, GiNaC::symbol, GiNaC::ex_is_less> calls_;  // normalized call -> input
+  GiNaC::exset symbols_;
+  Program program_;
+  std::mt19937 rng_{12345};
+  std::uniform_int_distribution<int> pick_{300, 2300};
+};
+
+}  // namespace
+
+std::vector<std::optional<Evidence>> rows_zero_evidence(const std::vector<GiNaC::ex>& rows, std::size_t symbolic_nodes,
+                                                        bool all_needed, const std::function<void()>& check) {
+  const std::size_t n = rows.size();
+  std::vector<std::optional<Evidence>> ev(n);
+  std::vector<bool> open(n, false), alone(n, false);  // alone: by zero_evidence / numerically_zero
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (rows[i].is_zero()) ev[i] = Evidence::symbolic;
+    else todo.push_back(i);
+  }
+  auto by_itself = [&](std::size_t i) {
+    if (tree_size(rows[i], symbolic_nodes) < symbolic_nodes) return zero_evidence(rows[i]);
+    return numerically_zero(rows[i]) ? std::optional<Evidence>(Evidence::numeric) : std::nullopt;
+  };
+  if (todo.empty()) return ev;
+  std::optional<CompiledRows> compiled = cas_attempt([&] { return std::optional<CompiledRows>(CompiledRows(rows)); });
+  if (!compiled) {
+    for (std::size_t i : todo) {
+      if (check) check();
+      ev[i] = by_itself(i);
+      if (!ev[i] && all_needed) return ev;
+    }
+    return ev;
+  }
+  DigitsGuard digits(50);
+  const GiNaC::numeric reject = GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(10), -20));
+  const GiNaC::numeric tol = GiNaC::ex_to<GiNaC::numeric>(GiNaC::pow(GiNaC::numeric(10), -35));
+  // 1. One point: the rows clearly nonzero are rejected.
+  std::optional<std::vector<GiNaC::ex>> first;
+  for (int attempt = 0; attempt < 3 && !first; ++attempt) first = cas_attempt([&] { return compiled->next(todo); });
+  std::vector<std::size_t> rest;
+  for (std::size_t k = 0; k < todo.size(); ++k) {
+    const std::size_t i = todo[k];
+    if (!first || !GiNaC::is_a<GiNaC::numeric>((*first)[k])) {
+      alone[i] = true;  // not decided at a point: the row alone, as before
+    } else if (GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>((*first)[k])) > reject) {
+      if (all_needed) return ev;  // ev[i] stays empty
+      continue;
+    } else {
+      open[i] = true;
+    }
+  }
+  // 2. The normal form of the small rows.
+  for (std::size_t i : todo) {
+    if (!open[i] || tree_size(rows[i], symbolic_nodes) >= symbolic_nodes) continue;
+    if (check) check();
+    if (symbolically_zero(rows[i])) {
+      ev[i] = Evidence::symbolic;
+      open[i] = false;
+    }
+  }
+  // 3. The numeric test of the rows still open, on the compiled rows.
+  for (std::size_t i : todo)
+    if (open[i]) rest.push_back(i);
+  if (!rest.empty()) {
+    if (check) check();
+    CompiledRows& points = *compiled;  // the next 20 points
+    std::vector<int> zeros(rest.size(), 0);
+    std::vector<bool> failed(rest.size(), false);
+    int good = 0;
+    for (int attempt = 0; attempt < 30 && good < 20; ++attempt) {
+      const auto v = cas_attempt([&] { return points.next(rest); });
+      if (!v) continue;  // a pole at this point: try another
+      ++good;
+      for (std::size_t k = 0; k < rest.size(); ++k)
+        if (!GiNaC::is_a<GiNaC::numeric>((*v)[k]) || GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>((*v)[k])) > tol)
+          failed[k] = true;
+    }
+    for (std::size_t k = 0; k < rest.size(); ++k)
+      if (good >= 20 && !failed[k]) ev[rest[k]] = Evidence::numeric;
+      else if (good < 20) alone[rest[k]] = true;  // too many poles together: each row alone
+  }
+  for (std::size_t i : todo) {
+    if (!alone[i]) continue;
+    if (check) check();
+    ev[i] = by_itself(i);
+  }
+  if (all_needed)
+    for (std::size_t i : todo)
+      if (!ev[i]) return ev;
+  return ev;
+}
 
 std::size_t tree_size(const GiNaC::ex& e, std::size_t cap) {
   std::size_t n = 0;

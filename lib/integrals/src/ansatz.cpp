@@ -284,31 +284,54 @@ class AtomSpace {
   bool ok_ = true;
 };
 
-// Monomials of total degree <= d in the generators.
-std::vector<ex> monomials(const AtomSpace& space, int d) {
-  std::vector<ex> out = {1};
+// The number of monomials of total degree <= d in the generators (each within its
+// max_power), counted before any is built: C(n + d, d) when no generator is capped.
+std::size_t basis_size(const AtomSpace& space, int d) {
+  std::vector<std::size_t> ways(static_cast<std::size_t>(d) + 1, 0);  // ways[t]: total degree t
+  ways[0] = 1;
   for (const auto& g : space.generators()) {
-    int maxp = space.max_power(g, d);
-    std::vector<ex> next;
-    for (const auto& m : out) {
-      for (int p = 0; p <= maxp; ++p) next.push_back(m * GiNaC::pow(g, p));
-    }
-    out.clear();
-    for (const auto& m : next) {
-      int total = 0;
-      for (const auto& h : space.generators()) total += m.degree(h);
-      if (total <= d) out.push_back(m);
-    }
+    const int maxp = space.max_power(g, d);
+    std::vector<std::size_t> next(ways.size(), 0);
+    for (int t = 0; t <= d; ++t)
+      for (int p = 0; p <= maxp && t + p <= d; ++p) next[t + p] = std::min<std::size_t>(next[t + p] + ways[t], 1u << 30);
+    ways = std::move(next);
   }
-  std::stable_sort(out.begin(), out.end(), [&](const ex& a, const ex& b) {
-    int da = 0, db = 0;
-    for (const auto& h : space.generators()) {
-      da += a.degree(h);
-      db += b.degree(h);
-    }
-    return da < db;
-  });
-  return out;
+  std::size_t total = 0;
+  for (std::size_t w : ways) total = std::min<std::size_t>(total + w, 1u << 30);
+  return total;
+}
+
+// Monomials of total degree <= d in the generators, as exponent vectors first: in the order
+// of the generators' nested powers, then stably by total degree.
+std::vector<ex> monomials(const AtomSpace& space, int d) {
+  const auto& gens = space.generators();
+  std::vector<std::vector<int>> out = {std::vector<int>(gens.size(), 0)};
+  std::vector<int> totals = {0};
+  for (std::size_t g = 0; g < gens.size(); ++g) {
+    const int maxp = space.max_power(gens[g], d);
+    std::vector<std::vector<int>> next;
+    std::vector<int> next_totals;
+    for (std::size_t m = 0; m < out.size(); ++m)
+      for (int p = 0; p <= maxp && totals[m] + p <= d; ++p) {
+        next.push_back(out[m]);
+        next.back()[g] = p;
+        next_totals.push_back(totals[m] + p);
+      }
+    out = std::move(next);
+    totals = std::move(next_totals);
+  }
+  std::vector<std::size_t> order(out.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return totals[a] < totals[b]; });
+  std::vector<ex> basis;
+  basis.reserve(out.size());
+  for (std::size_t i : order) {
+    ex m = 1;
+    for (std::size_t g = 0; g < gens.size(); ++g)
+      if (out[i][g]) m *= GiNaC::pow(gens[g], out[i][g]);
+    basis.push_back(m);
+  }
+  return basis;
 }
 
 // Coefficients of the monomials in the generators: monomial -> coefficient.
@@ -388,8 +411,8 @@ std::optional<std::pair<ex, GiNaC::lst>> solve(const std::vector<Operator>& ops,
     F[a] = homogeneous ? ex(0) : space.to_atoms(rhs[a]);
     if (!space.supported(F[a])) return std::nullopt;
   }
+  if (basis_size(space, degree) > kMaxBasis) return std::nullopt;
   std::vector<ex> basis = monomials(space, degree);
-  if (basis.size() > kMaxBasis) return std::nullopt;
   GiNaC::lst cs;
   std::vector<symbol> csyms;
   for (std::size_t k = 0; k < basis.size(); ++k) {

@@ -8,6 +8,7 @@
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/gave_up.hpp"
 #include "idapbc/integrals/darboux.hpp"
+#include "idapbc/integrals/linear.hpp"
 #include "idapbc/integrals/multipliers.hpp"
 #include "idapbc/integrals/ode.hpp"
 #include "idapbc/integrals/time_functions.hpp"
@@ -99,12 +100,15 @@ class Collector {
     for (const auto& v : x_)
       if (phi.has(v)) depends = true;
     if (!depends || !is_common(phi, ops_, x_)) return false;
-    std::vector<ex> fs;
-    for (const auto& f : found_) fs.push_back(f.value);
-    fs.push_back(phi);
-    if (jacobian_rank(fs, x_) < fs.size()) return false;
-    if (multipliers.empty())
-      for (const auto& v : x_) multipliers.push_back(phi.diff(v));
+    // The Jacobian rows of the invariants found are kept: one new row per candidate.
+    std::vector<ex> row;
+    for (const auto& v : x_) row.push_back(phi.diff(v));
+    rows_.push_back(row);
+    if (numeric_rank(rows_, x_) < rows_.size()) {
+      rows_.pop_back();
+      return false;
+    }
+    if (multipliers.empty()) multipliers = std::move(row);
     found_.push_back({phi, method, std::move(multipliers)});
     return true;
   }
@@ -114,6 +118,7 @@ class Collector {
   const std::vector<symbol>& x_;
   std::size_t wanted_;
   std::vector<Invariant> found_;
+  std::vector<std::vector<ex>> rows_;  // d found_[k] / dx
 };
 
 // Invariants of a single field from closed pairs, then by reduction: an
@@ -162,10 +167,16 @@ std::vector<Invariant> pair_integrals(const Operator& op, const std::vector<symb
   // Reduction: the other variables of an open pair eliminated one after another on the level
   // sets psi = c of invariants linear in them (x_k = (c - B)/A), until the pair closes.
   // A nonzero field has at most n - 1 independent invariants: stop once they are all found.
+  // Decided again only when an invariant has arrived since the last test.
+  std::size_t tested = 0;
+  bool was_complete = false;
   auto complete = [&] {
+    if (out.size() == tested) return was_complete;
+    tested = out.size();
     std::vector<ex> vs;
     for (const auto& inv : out) vs.push_back(inv.value);
-    return vs.size() + 1 >= n && jacobian_rank(vs, x) + 1 >= n;
+    was_complete = vs.size() + 1 >= n && jacobian_rank(vs, x) + 1 >= n;
+    return was_complete;
   };
   std::vector<symbol> levels;
   for (std::size_t k = 0; k < n; ++k) levels.emplace_back("c_level" + std::to_string(k));
@@ -284,6 +295,18 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
   // A stage that GiNaC gives up inside (it throws on some inputs, such as a heuristic gcd on
   // a term order that depends on the run) contributes nothing; the next one is tried
   // (expr::cas_attempt).
+  // 0. A linear field X = A x + b: the invariants from A's structure (linear.hpp), before the
+  // closed pairs and their reductions (which grow fast with n on a Jordan chain).
+  if (ops.size() == 1) {
+    expr::cas_attempt([&] {
+      if (auto lin = linear_invariants(ops[0], x, deadline))
+        for (const auto& r : *lin) {
+          col.offer(r.value, r.method);
+          if (col.done()) break;
+        }
+    });
+    if (col.done()) return col.found();
+  }
   // 1-2. Zero coefficients and closed pairs, field by field.
   std::vector<std::vector<Invariant>> per_op;
   for (const auto& op : ops) {
