@@ -103,11 +103,10 @@ class Collector {
     // The Jacobian rows of the invariants found are kept: one new row per candidate.
     std::vector<ex> row;
     for (const auto& v : x_) row.push_back(phi.diff(v));
-    rows_.push_back(row);
-    if (numeric_rank(rows_, x_) < rows_.size()) {
-      rows_.pop_back();
-      return false;
-    }
+    std::vector<std::vector<ex>> rows = rows_;
+    rows.push_back(row);
+    if (numeric_rank(rows, x_) < rows.size()) return false;
+    rows_ = std::move(rows);
     if (multipliers.empty()) multipliers = std::move(row);
     found_.push_back({phi, method, std::move(multipliers)});
     return true;
