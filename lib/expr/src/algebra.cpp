@@ -190,15 +190,22 @@ class CompiledRows {
     struct Calls : GiNaC::map_function {
       std::map<GiNaC::ex, GiNaC::symbol, GiNaC::ex_is_less>& calls;
       explicit Calls(std::map<GiNaC::ex, GiNaC::symbol, GiNaC::ex_is_less>& c) : calls(c) {}
+      std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> done;  // shared subtrees mapped once
       GiNaC::ex operator()(const GiNaC::ex& e) override {
+        if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::numeric>(e)) return e;
+        if (auto it = done.find(e); it != done.end()) return it->second;
+        GiNaC::ex r;
         if (GiNaC::is_a<GiNaC::function>(e) && !is_builtin_function(e)) {
           CallArgNormalizer norm;
           const GiNaC::ex key = norm(e);
           auto it = calls.find(key);
           if (it == calls.end()) it = calls.emplace(key, GiNaC::symbol("call")).first;
-          return it->second;
+          r = it->second;
+        } else {
+          r = e.map(*this);
         }
-        return e.map(*this);
+        done.emplace(e, r);
+        return r;
       }
     } replace(calls_);
     std::vector<GiNaC::ex> plain;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <map>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -38,17 +39,25 @@ bool natural_less(const std::string& a, const std::string& b) {
   return a.size() - i < b.size() - j;
 }
 
-bool add_leads_with_minus(const GiNaC::ex& e);  // below: the canonical order of its terms
+class Printer;
+// The sign decisions of one print call. A sum's sign is that of its first term in canonical
+// order, found by printing it: without the memo every nested sum was printed again at every
+// level above it (62% of a controller run). `input` prints in Style::input with this memo.
+struct SignMemo {
+  std::map<GiNaC::ex, bool, GiNaC::ex_is_less> leads;
+  Printer* input = nullptr;
+};
+bool add_leads_with_minus(const GiNaC::ex& e, SignMemo* memo = nullptr);  // below: the canonical order of its terms
 
 // A sum factor is printed with its canonical sign (x - y, never -x + y: the printed form must
 // not follow GiNaC's term order, which decides which of the two it keeps); flips(f) says
 // whether that changes the sign of the factor f: a sum that leads with a minus, or such a sum
 // to an odd integer power.
-bool flips(const GiNaC::ex& f) {
-  if (GiNaC::is_a<GiNaC::add>(f)) return add_leads_with_minus(f);
+bool flips(const GiNaC::ex& f, SignMemo* memo = nullptr) {
+  if (GiNaC::is_a<GiNaC::add>(f)) return add_leads_with_minus(f, memo);
   if (GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::add>(f.op(0)) && GiNaC::is_a<GiNaC::numeric>(f.op(1))) {
     const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(f.op(1));
-    return n.is_integer() && n.is_odd() && add_leads_with_minus(f.op(0));
+    return n.is_integer() && n.is_odd() && add_leads_with_minus(f.op(0), memo);
   }
   return false;
 }
@@ -56,7 +65,7 @@ bool flips(const GiNaC::ex& f) {
 // The negative sign of a term, if any, and what is printed after it: for a number its absolute
 // value; for a product or a power the expression itself (product() and power() print the
 // absolute value of the coefficient and every sum factor with its canonical sign).
-std::pair<bool, GiNaC::ex> split_sign(const GiNaC::ex& e) {
+std::pair<bool, GiNaC::ex> split_sign(const GiNaC::ex& e, SignMemo* memo = nullptr) {
   if (GiNaC::is_a<GiNaC::numeric>(e)) {
     const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(e);
     if (n.is_real() && n.is_negative()) return {true, -e};
@@ -69,13 +78,13 @@ std::pair<bool, GiNaC::ex> split_sign(const GiNaC::ex& e) {
       if (GiNaC::is_a<GiNaC::numeric>(f)) {
         const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(f);
         if (n.is_real() && n.is_negative()) neg = !neg;
-      } else if (flips(f)) {
+      } else if (flips(f, memo)) {
         neg = !neg;
       }
     }
     return {neg, e};
   }
-  if (GiNaC::is_a<GiNaC::power>(e)) return {flips(e), e};
+  if (GiNaC::is_a<GiNaC::power>(e)) return {flips(e, memo), e};
   return {false, e};  // a sum prints the signs of its terms itself
 }
 
@@ -117,10 +126,10 @@ std::string latex_function(const std::string& n) {
 
 class Printer {
  public:
-  explicit Printer(Style s) : style_(s), latex_(s == Style::latex) {}
+  explicit Printer(Style s, SignMemo* memo = nullptr) : style_(s), latex_(s == Style::latex), memo_(memo) {}
 
   std::string str(const GiNaC::ex& e, int context = 0) {
-    auto [neg, a] = split_sign(e);
+    auto [neg, a] = split_sign(e, memo_);
     if (neg) {
       std::string s = "-" + body(a, kMul);
       return context > kAdd ? paren(s) : s;
@@ -135,9 +144,10 @@ class Printer {
       bool neg;
       std::string text;
     };
+    if (auto it = terms_memo_.find(e); it != terms_memo_.end()) return it->second;
     std::vector<T> ts;
     for (std::size_t i = 0; i < e.nops(); ++i) {
-      auto [neg, a] = split_sign(e.op(i));
+      auto [neg, a] = split_sign(e.op(i), memo_);
       ts.push_back({degree(a), neg, body(a, kAdd)});
     }
     std::sort(ts.begin(), ts.end(), [](const T& x, const T& y) {
@@ -146,6 +156,7 @@ class Printer {
     });
     std::vector<std::pair<bool, std::string>> out;
     for (auto& t : ts) out.emplace_back(t.neg, t.text);
+    if (memo_) terms_memo_[e] = out;
     return out;
   }
 
@@ -219,7 +230,7 @@ class Printer {
     // An integer power of a sum: the sum with its canonical sign ((-a)^n = (-1)^n a^n, the
     // sign of odd n accounted for by split_sign).
     const bool integer_exp = GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer();
-    const GiNaC::ex b = integer_exp && GiNaC::is_a<GiNaC::add>(e.op(0)) && add_leads_with_minus(e.op(0))
+    const GiNaC::ex b = integer_exp && GiNaC::is_a<GiNaC::add>(e.op(0)) && add_leads_with_minus(e.op(0), memo_)
                             ? GiNaC::ex(-e.op(0))
                             : e.op(0);
     if (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_negative())
@@ -257,7 +268,7 @@ class Printer {
   // A product (sign already split off), as numerator / denominator.
   // A factor of a product, without its sign (split_sign accounted for it).
   std::string factor(const GiNaC::ex& f) {
-    if (GiNaC::is_a<GiNaC::add>(f) && add_leads_with_minus(f)) return body(-f, kMul);
+    if (GiNaC::is_a<GiNaC::add>(f) && add_leads_with_minus(f, memo_)) return body(-f, kMul);
     if (GiNaC::is_a<GiNaC::power>(f)) return body(f, kMul);
     return str(f, kMul);
   }
@@ -320,17 +331,32 @@ class Printer {
 
   Style style_;
   bool latex_;
+  SignMemo* memo_;  // shared by the printers of one print call, if any
+  std::map<GiNaC::ex, std::vector<std::pair<bool, std::string>>, GiNaC::ex_is_less> terms_memo_;
 };
 
-bool add_leads_with_minus(const GiNaC::ex& e) {
-  Printer p(Style::input);
-  auto ts = p.terms(e);
-  return !ts.empty() && ts.front().first;
+bool add_leads_with_minus(const GiNaC::ex& e, SignMemo* memo) {
+  if (!memo) {
+    Printer p(Style::input);
+    auto ts = p.terms(e);
+    return !ts.empty() && ts.front().first;
+  }
+  if (auto it = memo->leads.find(e); it != memo->leads.end()) return it->second;
+  auto ts = memo->input->terms(e);
+  const bool lead = !ts.empty() && ts.front().first;
+  memo->leads[e] = lead;
+  return lead;
 }
 
 }  // namespace
 
-std::string print(const GiNaC::ex& e, Style style) { return Printer(style).str(e); }
+std::string print(const GiNaC::ex& e, Style style) {
+  SignMemo memo;
+  Printer input(Style::input, &memo);
+  memo.input = &input;
+  if (style == Style::input) return input.str(e);
+  return Printer(style, &memo).str(e);
+}
 
 bool leading_minus(const GiNaC::ex& e) {
   if (GiNaC::is_a<GiNaC::add>(e)) return add_leads_with_minus(e);
