@@ -74,14 +74,16 @@ TEST(FirstIntegrals, RanksOfFields) {
 }
 
 TEST(FirstIntegrals, ReductionClosesAPair) {
-  // d/dx1 + x1 d/dx2 + x2 d/dx3: dx3/dx1 = x2 closes once x2 = c + x1^2/2.
+  // d/dx1 + x1^2 d/dx2 + x2 d/dx3: dx3/dx1 = x2 closes once x2 = c + x1^3/3. (Not linear:
+  // d/dx1 + x1 d/dx2 + x2 d/dx3 is solved from its matrix first, test_linear.cpp.)
   GiNaC::symbol x1("x1"), x2("x2"), x3("x3");
-  auto inv = integrals::first_integrals({op({1, x1, x2})}, {x1, x2, x3}, 2, Deadline());
+  auto inv = integrals::first_integrals({op({1, x1 * x1, x2})}, {x1, x2, x3}, 2, Deadline());
   ASSERT_EQ(inv.size(), 2u);
   bool reduced = false;
   for (const auto& i : inv) reduced = reduced || i.method.find("reduction") == 0;
   EXPECT_TRUE(reduced);
-  for (const auto& i : inv) EXPECT_TRUE(expr::vanishes(i.value.diff(x1) + x1 * i.value.diff(x2) + x2 * i.value.diff(x3)));
+  for (const auto& i : inv)
+    EXPECT_TRUE(expr::vanishes(i.value.diff(x1) + x1 * x1 * i.value.diff(x2) + x2 * i.value.diff(x3)));
 }
 
 TEST(Ansatz, ParticularWithLogarithmsOfTheDenominators) {
