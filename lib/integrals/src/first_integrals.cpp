@@ -286,10 +286,31 @@ std::size_t field_rank(const std::vector<Operator>& ops, const std::vector<GiNaC
   return numeric_rank(rows, x);
 }
 
+namespace {
+std::vector<Invariant> collect_invariants(Collector& col, const std::vector<Operator>& ops,
+                                          const std::vector<GiNaC::symbol>& x, std::size_t wanted,
+                                          const Deadline& deadline, const GiNaC::exmap& values);
+}  // namespace
+
 std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
                                        const std::vector<GiNaC::symbol>& x, std::size_t wanted,
                                        const Deadline& deadline, const GiNaC::exmap& values) {
   Collector col(ops, x, wanted);
+  try {
+    return collect_invariants(col, ops, x, wanted, deadline, values);
+  } catch (const InvariantsTimedOut&) {
+    throw;
+  } catch (const Timeout&) {  // what was found before the limit travels on
+    InvariantsTimedOut t;
+    t.found = col.found();
+    throw t;
+  }
+}
+
+namespace {
+std::vector<Invariant> collect_invariants(Collector& col, const std::vector<Operator>& ops,
+                                          const std::vector<GiNaC::symbol>& x, std::size_t wanted,
+                                          const Deadline& deadline, const GiNaC::exmap& values) {
   if (wanted == 0) return {};
   // A stage that GiNaC gives up inside (it throws on some inputs, such as a heuristic gcd on
   // a term order that depends on the run) contributes nothing; the next one is tried
@@ -405,5 +426,6 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
   }
   return col.found();
 }
+}  // namespace
 
 }  // namespace idapbc::integrals

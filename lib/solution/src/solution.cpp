@@ -499,6 +499,9 @@ void find_invariants(const Checker& chk, Solved& s, const Deadline& deadline) {
   try {
     s.invariants =
         integrals::first_integrals(chk.ops, chk.x, s.expected_invariants, deadline, chk.values);
+  } catch (const integrals::InvariantsTimedOut& t) {
+    s.invariants = t.found;
+    s.timed_out = true;
   } catch (const Timeout&) {
     s.timed_out = true;
   }

@@ -126,3 +126,21 @@ TEST(Ansatz, ReciprocalsOfTheDenominators) {
   ASSERT_TRUE(u);
   EXPECT_TRUE(expr::vanishes(integrals::apply(ops[0], *u, xs) - rhs)) << *u;
 }
+
+TEST(FirstIntegrals, TimeLimitCarriesWhatWasFound) {
+  // The limit reached at once: an InvariantsTimedOut (a Timeout), with nothing found yet.
+  GiNaC::symbol x1("x1"), x2("x2"), x3("x3");
+  try {
+    integrals::first_integrals({op({1, x1 * x1, x2})}, {x1, x2, x3}, 2, Deadline::passed());
+    FAIL() << "no time limit reached";
+  } catch (const integrals::InvariantsTimedOut& t) {
+    EXPECT_TRUE(t.found.empty());
+  }
+  bool as_timeout = false;
+  try {
+    integrals::first_integrals({op({1, x1 * x1, x2})}, {x1, x2, x3}, 2, Deadline::passed());
+  } catch (const Timeout&) {
+    as_timeout = true;
+  }
+  EXPECT_TRUE(as_timeout);
+}

@@ -31,7 +31,14 @@ struct Invariant {
   std::vector<GiNaC::ex> multipliers;
 };
 
-// Up to `wanted` functionally independent common invariants.
+// The time limit reached inside first_integrals: a Timeout (caught as one) that carries the
+// invariants found before it, each a common invariant independent of the others.
+struct InvariantsTimedOut : Timeout {
+  std::vector<Invariant> found;
+};
+
+// Up to `wanted` functionally independent common invariants. At the time limit it throws
+// InvariantsTimedOut with those found so far.
 // `values`: the parameters' values, where the choice of a method depends on a sign.
 std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
                                        const std::vector<GiNaC::symbol>& x, std::size_t wanted,
