@@ -152,15 +152,15 @@ void Displays::append(std::vector<Piece>& out, const ex& e) {
     }
     for (const ex& f : num) {
       const std::string ft = tex(f);
-      if (width(ft) <= line_ * 0.9) {
+      if (width(ft) <= line_ * (is_sum(f) ? 0.45 : 0.9)) {
         out.push_back({is_sum(f) ? "\\left(" + ft + "\\right)" : ft, false});
-      } else if (is_sum(f)) {
-        out.push_back({"\\Bigl(", false});
+      } else if (is_sum(f)) {  // a line may start with the factor (a product continued)
+        out.push_back({"\\Bigl(", true});
         append(out, f);
         out.push_back({"\\Bigr)", false});
       } else if (GiNaC::is_a<GiNaC::power>(f) && is_sum(f.op(0)) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
                  GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_pos_integer()) {
-        out.push_back({"\\Bigl(", false});
+        out.push_back({"\\Bigl(", true});
         append(out, f.op(0));
         out.push_back({"\\Bigr)^{" + tex(f.op(1)) + "}", false});
       } else {
@@ -193,9 +193,13 @@ std::vector<Displays::Piece> Displays::pieces(const ex& e) {
 std::vector<std::string> Displays::lines(const std::vector<Piece>& ps, double first) {
   std::vector<std::string> out(1);
   double w = first;
-  for (const auto& p : ps) {
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const auto& p = ps[i];
     const double pw = width(p.tex);
-    if (p.break_before && w + pw > line_ && !out.back().empty()) {
+    // The run that must stay on the line if it does not break here: up to the next break.
+    double run = pw;
+    for (std::size_t j = i + 1; j < ps.size() && !ps[j].break_before; ++j) run += width(ps[j].tex);
+    if (p.break_before && w + run > line_ && !out.back().empty()) {
       out.emplace_back();
       w = 3;  // the \quad of a continued line
     }

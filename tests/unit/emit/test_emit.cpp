@@ -36,7 +36,7 @@ TEST(EmitJson, HasTheContractKeysAndParsableExpressions) {
 TEST(EmitLatex, GreekAndSubscripts) {
   auto r = pipeline::run_pdes({"t.yaml", kSpec});
   std::string tex = emit::pdes_latex(r, false);
-  EXPECT_NE(tex.find("\\begin{align}"), std::string::npos);
+  EXPECT_NE(tex.find("\\begin{equation}"), std::string::npos);
   EXPECT_NE(tex.find("\\theta"), std::string::npos);
   EXPECT_NE(tex.find("\\lambda_{1}"), std::string::npos);
   EXPECT_NE(tex.find("\\frac{\\partial H_{a}}{\\partial \\lambda_{1}}"), std::string::npos);
