@@ -99,7 +99,7 @@ idapbc_stage(solution SOURCES lib/solution/src/solution.cpp lib/solution/src/mec
              lib/solution/src/instantiate.cpp
              DEPS idapbc::integrals)
 idapbc_stage(control SOURCES lib/control/src/control.cpp lib/control/src/equilibrium.cpp
-             lib/control/src/definite.cpp
+             lib/control/src/definite.cpp lib/control/src/region.cpp
              DEPS idapbc::solution)
 idapbc_stage(simulate SOURCES lib/simulate/src/simulate.cpp
              DEPS idapbc::control Boost::headers)

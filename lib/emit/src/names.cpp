@@ -1,5 +1,7 @@
-// The words for Status, Evidence and Stage (see names.hpp).
+// The words for Status, Evidence, Stage and RegionLimit (see names.hpp).
 #include "idapbc/emit/names.hpp"
+
+#include "idapbc/control/control.hpp"
 
 namespace idapbc::emit {
 
@@ -31,6 +33,22 @@ std::string_view name(Stage s) {
     case Stage::solve: return "solution";
     case Stage::controller: return "controller";
     case Stage::simulate: return "simulation";
+  }
+  return "unknown";
+}
+
+std::string_view name(control::RegionLimit l) {
+  using control::RegionLimit;
+  switch (l) {
+    case RegionLimit::sampling_box: return "sampling box";
+    case RegionLimit::critical_point: return "another critical point";
+    case RegionLimit::not_increasing: return "H_d not increasing along a ray";
+    case RegionLimit::M_d: return "M_d not positive definite";
+    case RegionLimit::denominator: return "denominator zero";
+    case RegionLimit::logarithm: return "logarithm argument zero";
+    case RegionLimit::root: return "root argument zero";
+    case RegionLimit::assume: return "assume";
+    case RegionLimit::non_finite: return "H_d not finite";
   }
   return "unknown";
 }

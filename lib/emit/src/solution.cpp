@@ -40,6 +40,51 @@ nlohmann::json numbers(const std::vector<double>& v) {
   return a;
 }
 
+// How the region of attraction was sampled (region.hpp), for people.
+std::string region_method(const control::Region& r) {
+  return fmt::format("{} rays from x* in the box |x_i - x*_i| <= {:g} max(|x*_i|, 1), each to its first invalid "
+                     "point or to where H_d stops increasing; c = {:.6g} x the smallest level met",
+                     r.rays, r.radius, r.limit_level > 0 ? r.level / r.limit_level : 0.0);
+}
+
+nlohmann::json region_json(const control::Region& r, const std::vector<GiNaC::symbol>& x) {
+  nlohmann::json j;
+  j["estimated"] = r.estimated;
+  if (!r.estimated) {
+    j["reason"] = r.reason;
+    return j;
+  }
+  j["level"] = r.level;
+  j["limit_level"] = r.limit_level;
+  j["limited_by"] = name(r.limited_by);
+  if (r.limit_expression) j["limit_expression"] = to_string(*r.limit_expression);
+  nlohmann::json box = nlohmann::json::object(), at = nlohmann::json::object();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    box[x[i].get_name()] = nlohmann::json::array({r.lo[i], r.hi[i]});
+    at[x[i].get_name()] = r.boundary_point[i];
+  }
+  j["box"] = box;
+  j["boundary_point"] = at;
+  j["rays"] = r.rays;
+  j["samples"] = r.samples;
+  j["radius"] = r.radius;
+  j["method"] = region_method(r);
+  return j;
+}
+
+// One line: the level, what limited it, the box.
+std::string region_text(const control::Region& r, const std::vector<GiNaC::symbol>& x) {
+  if (!r.estimated) return "region of attraction: not estimated (" + r.reason + ")";
+  std::string box;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    box += fmt::format("{}{} in [{:.6g}, {:.6g}]", i ? ", " : "", x[i].get_name(), r.lo[i], r.hi[i]);
+  std::string what(name(r.limited_by));
+  if (r.limit_expression) what += " (" + to_string(*r.limit_expression) + ")";
+  return fmt::format("region of attraction (estimate): H_d <= H_d(x*) + {:.6g} (a margin below {:.6g}, where a "
+                     "sampled ray met: {}); box {}; sampled {} rays from x* ({} evaluations)",
+                     r.level, r.limit_level, what, box, r.rays, r.samples);
+}
+
 nlohmann::json equilibrium_json(const control::Equilibrium& e) {
   nlohmann::json j;
   j["assignable"] = e.assignable;
@@ -77,6 +122,7 @@ nlohmann::json equilibrium_json(const control::Equilibrium& e) {
     j["restricted_hessian"] = r;
     j["restricted_eigenvalues"] = numbers(e.restricted_eigenvalues);
   }
+  if (e.region) j["region"] = region_json(*e.region, e.coordinates);
   return j;
 }
 
@@ -278,6 +324,7 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
            << (e.ill_conditioned ? "; ill conditioned" : "") << ")";
       os << "\n";
     }
+    if (e.region) os << "  " << region_text(*e.region, e.coordinates) << "\n";
   }
   if (limit != Stage::none)
     os << "time limit reached in the " << name(limit) << " stage; what was found before it is shown\n";
@@ -314,6 +361,9 @@ std::string solution_latex(const solution::Solution& sol, bool standalone,
     lines.push_back("  H_{d} &= " + to_latex(law.H_d));
     for (std::size_t i = 0; i < law.u.size(); ++i)
       lines.push_back(fmt::format("  u_{{{}}} &= {}", i + 1, to_latex(law.u[i])));
+    if (const auto& r = c->equilibrium.region; c->chosen && r && r->estimated)
+      lines.push_back(fmt::format("  c &= {:.6g} && \\text{{region of attraction (estimate): }} H_{{d}} \\le H_{{d}}(x^*) + c",
+                                  r->level));
     os << "\\begin{align}\n";
     for (std::size_t k = 0; k < lines.size(); ++k) os << lines[k] << (k + 1 < lines.size() ? " \\\\\n" : "\n");
     os << "\\end{align}\n";

@@ -36,6 +36,35 @@ struct Law {
   Evidence verified_by = Evidence::none;
 };
 
+// What stopped the region-of-attraction estimate along the ray that set its level (region.hpp).
+enum class RegionLimit {
+  sampling_box,    // the ray reached the edge of the sampling box
+  critical_point,  // grad H_d (nearly) vanishes: another critical point of H_d
+  not_increasing,  // H_d stops increasing along the ray (a saddle or ridge nearby)
+  M_d,             // M_d(q) no longer positive definite
+  denominator,     // a denominator of H_d, u or the plant crosses zero
+  logarithm,       // a logarithm's argument crosses zero
+  root,            // the base of a non-integer power (sqrt) crosses zero
+  assume,          // a state of the spec's assume (positive, nonzero) leaves its set
+  non_finite,      // H_d or its gradient is not finite
+};
+
+// An estimate of the region of attraction: the level c such that the connected component of
+// {H_d <= H_d(x*) + c} containing x* stays where the design is valid, sampled along rays from
+// x* (region.hpp says what is sampled and the rule).
+struct Region {
+  bool estimated = false;
+  std::string reason;             // why not estimated
+  double level = 0;               // c
+  double limit_level = 0;         // the smallest level at which a sampled ray met a limit
+  RegionLimit limited_by = RegionLimit::sampling_box;
+  std::optional<GiNaC::ex> limit_expression;  // the denominator or argument that crossed zero
+  std::vector<double> lo, hi;     // a box around the sampled component, per coordinate
+  std::vector<double> boundary_point;  // on the limiting ray, H_d = H_d(x*) + c
+  std::size_t rays = 0, samples = 0;   // directions sampled, evaluations of H_d
+  double radius = 0;              // the sampling box: |x_i - x*_i| <= radius max(|x*_i|, 1)
+};
+
 struct Equilibrium {
   bool given = false;                 // the spec has design.equilibrium
   bool assignable = false;            // a Phi was found (or given) with a strict minimum at x*
@@ -56,6 +85,7 @@ struct Equilibrium {
   bool ill_conditioned = false;       // smallest/largest eigenvalue below kIllConditioned
   std::vector<std::vector<double>> restricted_hessian;  // on the kernel of d xi(x*)
   std::vector<double> restricted_eigenvalues;
+  std::optional<Region> region;       // with a chosen law only
 };
 
 // A minimum whose smallest/largest Hessian eigenvalue is below this is reported as ill

@@ -7,6 +7,10 @@
 
 #include "idapbc/core/status.hpp"
 
+namespace idapbc::control {
+enum class RegionLimit;  // control.hpp
+}  // namespace idapbc::control
+
 namespace idapbc::emit {
 
 // "derived", "solved", "partial", "incompatible", "unsolved".
@@ -18,5 +22,10 @@ std::string_view name(Evidence e);
 // "none", "kinetic-energy matching", "solution", "controller", "simulation" (JSON
 // time_limit_reached, and "the time limit was reached in the ... stage").
 std::string_view name(Stage s);
+
+// What limited the region-of-attraction estimate: "sampling box", "another critical point",
+// "H_d not increasing along a ray", "M_d not positive definite", "denominator zero",
+// "logarithm argument zero", "root argument zero", "assume", "H_d not finite".
+std::string_view name(control::RegionLimit l);
 
 }  // namespace idapbc::emit

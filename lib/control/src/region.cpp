@@ -1,0 +1,360 @@
+// The region-of-attraction estimate (see region.hpp for what is sampled and the rule).
+#include "region.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/compile.hpp"
+#include "idapbc/expr/gave_up.hpp"
+
+namespace idapbc::control::detail {
+
+namespace {
+
+using GiNaC::ex;
+
+// A function that must keep at every point of the region the sign it has at x*.
+struct Validity {
+  RegionLimit kind;
+  ex f;
+  double sign = 1;
+};
+
+void add(std::vector<Validity>& out, RegionLimit kind, const ex& f) {
+  for (const auto& v : out)
+    if (v.f.is_equal(f)) return;
+  out.push_back({kind, f});
+}
+
+// Denominators (negative powers), bases of non-integer powers, logarithms' arguments and tan's
+// cosines, wherever they depend on the coordinates.
+void collect(const ex& e, const std::vector<GiNaC::symbol>& x, std::vector<Validity>& out) {
+  if (GiNaC::is_a<GiNaC::power>(e) && expr::depends_on(e.op(0), x)) {
+    const ex& k = e.op(1);
+    if (!GiNaC::is_a<GiNaC::numeric>(k) || !GiNaC::ex_to<GiNaC::numeric>(k).is_integer())
+      add(out, RegionLimit::root, e.op(0));
+    else if (GiNaC::ex_to<GiNaC::numeric>(k).is_negative())
+      add(out, RegionLimit::denominator, e.op(0));
+  } else if (GiNaC::is_a<GiNaC::function>(e) && expr::depends_on(e, x)) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    if (name == "log") add(out, RegionLimit::logarithm, e.op(0));
+    if (name == "tan") add(out, RegionLimit::denominator, GiNaC::cos(e.op(0)));
+  }
+  for (std::size_t i = 0; i < e.nops(); ++i) collect(e.op(i), x, out);
+}
+
+bool contains(const std::vector<GiNaC::symbol>& v, const GiNaC::symbol& s) {
+  return std::any_of(v.begin(), v.end(), [&](const GiNaC::symbol& t) { return t.is_equal(s); });
+}
+
+// The radical inverse of i in `base` (the Halton sequence's coordinate).
+double radical_inverse(std::size_t i, unsigned base) {
+  double f = 1, r = 0;
+  while (i > 0) {
+    f /= base;
+    r += f * static_cast<double>(i % base);
+    i /= base;
+  }
+  return r;
+}
+
+std::vector<unsigned> primes(std::size_t count) {
+  std::vector<unsigned> p;
+  for (unsigned k = 2; p.size() < count; ++k)
+    if (std::none_of(p.begin(), p.end(), [&](unsigned q) { return k % q == 0; })) p.push_back(k);
+  return p;
+}
+
+// Unit directions: the axes, the diagonals (n <= 6), then Halton points of [-1, 1]^n.
+std::vector<std::vector<double>> directions(std::size_t n, std::size_t count) {
+  std::vector<std::vector<double>> d;
+  for (std::size_t i = 0; i < n; ++i)
+    for (double s : {1.0, -1.0}) {
+      std::vector<double> v(n, 0.0);
+      v[i] = s;
+      d.push_back(v);
+    }
+  if (n == 1) return d;
+  if (n <= 6)
+    for (std::size_t mask = 0; mask < (std::size_t{1} << n) && d.size() < count; ++mask) {
+      std::vector<double> v(n);
+      for (std::size_t i = 0; i < n; ++i) v[i] = ((mask >> i) & 1 ? -1.0 : 1.0) / std::sqrt(static_cast<double>(n));
+      d.push_back(v);
+    }
+  const auto base = primes(n);
+  for (std::size_t k = 1; d.size() < count && k < 100 * count; ++k) {
+    std::vector<double> v(n);
+    double norm = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] = 2 * radical_inverse(k, base[i]) - 1;
+      norm += v[i] * v[i];
+    }
+    norm = std::sqrt(norm);
+    if (norm < 0.1) continue;
+    for (double& x : v) x /= norm;
+    d.push_back(v);
+  }
+  return d;
+}
+
+// One evaluation along a ray.
+struct Sample {
+  bool good = true;
+  RegionLimit why = RegionLimit::sampling_box;
+  int which = -1;        // the validity function that failed
+  double H = 0;          // H_d - H_d(x*)
+  double slope = 0;      // dH_d/dt along the ray
+  double grad_norm = 0;  // |S grad H_d|
+};
+
+class Ray {
+ public:
+  Ray(const expr::Compiled& f, const std::vector<double>& x_star, const std::vector<double>& scale,
+      const std::vector<Validity>& checks, std::size_t md_size, double H_star, std::size_t& samples)
+      : f_(f), x_star_(x_star), scale_(scale), checks_(checks), md_(md_size), H_star_(H_star), samples_(samples),
+        x_(x_star.size()), out_(f.size()) {}
+
+  std::vector<double> point(const std::vector<double>& d, double t) const {
+    std::vector<double> x(x_star_.size());
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = x_star_[i] + t * scale_[i] * d[i];
+    return x;
+  }
+
+  Sample at(const std::vector<double>& d, double t) {
+    ++samples_;
+    x_ = point(d, t);
+    f_(x_.data(), out_.data());
+    const std::size_t n = x_.size();
+    Sample s;
+    s.H = out_[0] - H_star_;
+    for (std::size_t k = 0; k < checks_.size(); ++k) {
+      double v = out_[1 + n + k];
+      if (checks_[k].sign != 0 && !(v * checks_[k].sign > 0)) return bad(s, checks_[k].kind, static_cast<int>(k));
+    }
+    if (md_ > 0 && !positive_definite(&out_[1 + n + checks_.size()])) return bad(s, RegionLimit::M_d, -1);
+    double slope = 0, norm = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double g = out_[1 + i] * scale_[i];
+      slope += g * d[i];
+      norm += g * g;
+    }
+    s.slope = slope;
+    s.grad_norm = std::sqrt(norm);
+    if (!std::isfinite(s.H) || !std::isfinite(slope)) return bad(s, RegionLimit::non_finite, -1);
+    if (!(slope > 0)) return bad(s, RegionLimit::not_increasing, -1);
+    return s;
+  }
+
+ private:
+  static Sample bad(Sample s, RegionLimit why, int which) {
+    s.good = false;
+    s.why = why;
+    s.which = which;
+    return s;
+  }
+  // Cholesky on the row-major upper triangle of M_d: every pivot positive.
+  bool positive_definite(const double* upper) const {
+    const std::size_t m = md_;
+    std::vector<double> a(m * m);
+    for (std::size_t i = 0, k = 0; i < m; ++i)
+      for (std::size_t j = i; j < m; ++j, ++k) a[i * m + j] = a[j * m + i] = upper[k];
+    for (std::size_t j = 0; j < m; ++j) {
+      double d = a[j * m + j];
+      for (std::size_t k = 0; k < j; ++k) d -= a[j * m + k] * a[j * m + k];
+      if (!(d > 0)) return false;
+      d = std::sqrt(d);
+      a[j * m + j] = d;
+      for (std::size_t i = j + 1; i < m; ++i) {
+        double v = a[i * m + j];
+        for (std::size_t k = 0; k < j; ++k) v -= a[i * m + k] * a[j * m + k];
+        a[i * m + j] = v / d;
+      }
+    }
+    return true;
+  }
+
+  const expr::Compiled& f_;
+  const std::vector<double>& x_star_;
+  const std::vector<double>& scale_;
+  const std::vector<Validity>& checks_;
+  std::size_t md_;
+  double H_star_;
+  std::size_t& samples_;
+  std::vector<double> x_, out_;
+};
+
+Region not_estimated(std::string why) {
+  Region r;
+  r.reason = std::move(why);
+  return r;
+}
+
+}  // namespace
+
+Region estimate_region(const RegionProblem& p, const Deadline& deadline, const RegionOptions& o) {
+  const auto& x = p.coordinates;
+  const std::size_t n = x.size();
+  auto values = [&](const ex& e) { return e.subs(p.parameters, GiNaC::subs_options::no_pattern); };
+  const ex H = values(p.H_d);
+
+  std::vector<double> x_star, scale;
+  for (const auto& xi : x) {
+    auto it = p.point.find(xi);
+    auto v = it == p.point.end() ? std::nullopt : expr::evaluate(values(it->second), {});
+    if (!v || !std::isfinite(*v)) return not_estimated("x* has no numeric value");
+    x_star.push_back(*v);
+    scale.push_back(std::max(std::abs(*v), 1.0));
+  }
+
+  // The validity functions: the spec's assume on the states first, then what H_d, u and the
+  // plant divide by or take logarithms and roots of.
+  std::vector<Validity> checks;
+  for (const auto& s : p.positive)
+    if (contains(x, s)) add(checks, RegionLimit::assume, s);
+  for (const auto& s : p.nonzero)
+    if (contains(x, s)) add(checks, RegionLimit::assume, s);
+  collect(H, x, checks);
+  for (const auto& e : p.scanned) collect(values(e), x, checks);
+  std::vector<ex> outputs{H};
+  for (const auto& xi : x) outputs.push_back(H.diff(xi));
+  std::size_t md = 0;
+  if (p.M_d) md = p.M_d->rows();
+
+  std::string failure;
+  auto compiled = expr::cas_attempt(
+      [&]() -> std::optional<expr::Compiled> {
+        std::vector<ex> all = outputs;
+        for (const auto& c : checks) all.push_back(c.f);
+        for (std::size_t i = 0; i < md; ++i)
+          for (std::size_t j = i; j < md; ++j)
+            all.push_back(values((*p.M_d)(static_cast<unsigned>(i), static_cast<unsigned>(j))));
+        return expr::Compiled(all, x);
+      },
+      [&](const std::exception& e) -> std::optional<expr::Compiled> {
+        failure = e.what();
+        return std::nullopt;
+      });
+  if (!compiled) return not_estimated("H_d and the validity functions cannot be evaluated numerically: " + failure);
+
+  // The signs at x*; a function that vanishes there (sqrt(q^2) at q* = 0) tells nothing and is
+  // left out (sign 0).
+  std::vector<double> out(compiled->size());
+  (*compiled)(x_star.data(), out.data());
+  const double H_star = out[0];
+  if (!std::isfinite(H_star)) return not_estimated("H_d(x*) is not finite at the parameter values");
+  for (std::size_t k = 0; k < checks.size(); ++k) {
+    double v = out[1 + n + k];
+    checks[k].sign = !std::isfinite(v) || v == 0 ? 0 : v > 0 ? 1 : -1;
+  }
+
+  Region r;
+  r.radius = o.radius;
+  const auto dirs = directions(n, o.rays);
+  r.rays = dirs.size();
+  Ray ray(*compiled, x_star, scale, checks, md, H_star, r.samples);
+
+  // Each ray walked out to its first bad point, or until H_d exceeds the smallest level found
+  // so far (that ray cannot lower it, and H_d increases up to there).
+  const double inf = std::numeric_limits<double>::infinity();
+  double best = inf;
+  std::size_t best_ray = 0;
+  std::vector<double> t_end(dirs.size(), 0.0);
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    deadline.check();
+    const auto& d = dirs[k];
+    double t_prev = 0, gmax = 0;
+    Sample prev;  // x* itself
+    for (double t = o.first_step;; t = std::min(t * o.growth, o.radius)) {
+      Sample s = ray.at(d, t);
+      if (!s.good) {
+        double lo = t_prev, hi = t;
+        Sample good = prev, bad = s;
+        for (int i = 0; i < o.bisections; ++i) {
+          double mid = (lo + hi) / 2;
+          Sample m = ray.at(d, mid);
+          if (m.good) lo = mid, good = m;
+          else hi = mid, bad = m;
+        }
+        t_end[k] = lo;
+        if (good.H < best) {
+          best = good.H;
+          best_ray = k;
+          r.limited_by = bad.why;
+          // dH_d/dt changes sign where the gradient (nearly) vanishes: another critical point.
+          if (bad.why == RegionLimit::not_increasing && bad.grad_norm < 1e-3 * std::max(gmax, good.grad_norm))
+            r.limited_by = RegionLimit::critical_point;
+          r.limit_expression.reset();
+          if (bad.which >= 0) r.limit_expression = checks[static_cast<std::size_t>(bad.which)].f;
+        }
+        break;
+      }
+      gmax = std::max(gmax, s.grad_norm);
+      if (s.H >= best) {
+        t_end[k] = t;
+        break;
+      }
+      if (t >= o.radius) {
+        t_end[k] = t;
+        best = s.H;
+        best_ray = k;
+        r.limited_by = RegionLimit::sampling_box;
+        r.limit_expression.reset();
+        break;
+      }
+      t_prev = t;
+      prev = s;
+    }
+  }
+
+  r.estimated = true;
+  r.limit_level = best;
+  r.level = o.margin * best;
+  // Where each ray crosses the level c: H_d increases on [0, t_end] and exceeds c at t_end.
+  r.lo = r.hi = x_star;
+  r.boundary_point = x_star;
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    if (r.level <= 0) break;
+    deadline.check();
+    double lo = 0, hi = t_end[k];
+    for (int i = 0; i < 20; ++i) {
+      double mid = (lo + hi) / 2;
+      (ray.at(dirs[k], mid).H < r.level ? lo : hi) = mid;
+    }
+    auto y = ray.point(dirs[k], lo);
+    for (std::size_t i = 0; i < n; ++i) {
+      r.lo[i] = std::min(r.lo[i], y[i]);
+      r.hi[i] = std::max(r.hi[i], y[i]);
+    }
+    if (k == best_ray) r.boundary_point = y;
+  }
+  return r;
+}
+
+Region estimate_region(const model::Model& m, const Law& law, const Equilibrium& e,
+                       const std::optional<GiNaC::matrix>& M_d, const std::optional<GiNaC::matrix>& M_inverse,
+                       const Deadline& deadline) {
+  RegionProblem p;
+  p.H_d = law.H_d;
+  p.scanned = law.u;
+  if (m.spec.kind == spec::Kind::pch) p.scanned.push_back(m.H);
+  if (M_inverse)
+    for (unsigned i = 0; i < M_inverse->rows(); ++i)
+      for (unsigned j = 0; j < M_inverse->cols(); ++j) p.scanned.push_back((*M_inverse)(i, j));
+  p.M_d = M_d;
+  p.coordinates = e.coordinates;
+  p.point = e.point;
+  p.parameters = m.parameter_values;
+  p.positive = m.spec.positive;
+  p.nonzero = m.spec.nonzero;
+  try {
+    return estimate_region(p, deadline);
+  } catch (const Timeout&) {
+    return not_estimated("the time limit was reached");
+  }
+}
+
+}  // namespace idapbc::control::detail
