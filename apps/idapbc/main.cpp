@@ -41,6 +41,7 @@ struct Options {
   // simulate
   double t_end = 300;
   std::string x0, csv, svg;
+  bool from_region = false;
 };
 
 // "1, 2.5 -3" -> {1, 2.5, -3}; throws UserError on anything else.
@@ -209,6 +210,18 @@ int run_simulate(const Options& o) {
   so.x0 = numbers(o.x0, "--x0");
   if (!so.x0.empty() && so.x0.size() != c->equilibrium.coordinates.size())
     throw errors::x0_size(c->equilibrium.coordinates.size(), so.x0.size());
+  if (!so.x0.empty()) so.start = idapbc::simulate::Start::given;
+  if (o.from_region) {
+    const auto& r = c->equilibrium.region;
+    std::string why = !r ? "none was made" : !r->estimated ? r->reason : "";
+    if (why.empty() && !(r->level > 0)) why = "the estimate is empty (c = 0)";
+    if (!why.empty()) {
+      std::cerr << errors::no_region({o.spec, 0, 0, ""}, why).format() << "\n";
+      return code(ExitCode::not_solved);
+    }
+    so.x0 = r->boundary_point;
+    so.start = idapbc::simulate::Start::region_boundary;
+  }
   idapbc::simulate::Simulation sim;
   try {
     sim = idapbc::simulate::simulate(sol, *c, so, deadline);
@@ -219,7 +232,11 @@ int run_simulate(const Options& o) {
   const std::string name = sol.pfaffian.matching.model.spec.name;
   write_file(o.csv.empty() ? name + "_sim.csv" : o.csv, idapbc::simulate::csv(sim));
   write_file(o.svg.empty() ? name + "_sim.svg" : o.svg,
-             idapbc::simulate::svg(sim, name + ": closed loop from a perturbation of x*"));
+             idapbc::simulate::svg(sim, name + (sim.start == idapbc::simulate::Start::region_boundary
+                                                    ? ": closed loop from the boundary of the region estimate"
+                                                : sim.start == idapbc::simulate::Start::given
+                                                    ? ": closed loop from x0"
+                                                    : ": closed loop from a perturbation of x*")));
   std::string text;
   if (o.format == "json") {
     auto j = idapbc::emit::solution_json(sol, c);
@@ -295,7 +312,10 @@ int main(int argc, char** argv) {
       "simulate", "Integrate the closed loop from a perturbation of x*; CSV, SVG and a summary");
   common_options(sim, o, {"text", "json"});
   sim->add_option("--t-end", o.t_end, "Final time (default 300)")->check(CLI::PositiveNumber);
-  sim->add_option("--x0", o.x0, "Initial state, comma-separated (default: x* perturbed)");
+  auto* x0 = sim->add_option("--x0", o.x0, "Initial state, comma-separated (default: x* perturbed)");
+  sim->add_flag("--from-region", o.from_region,
+                "Start on the boundary of the region-of-attraction estimate (equilibrium.region)")
+      ->excludes(x0);
   sim->add_option("--csv", o.csv, "Trajectory file (default NAME_sim.csv)");
   sim->add_option("--svg", o.svg, "Plot of the states and H_d (default NAME_sim.svg)");
   sim->add_option("--timeout", o.timeout, "Stop after SECONDS (exit 3)")->check(CLI::NonNegativeNumber);

@@ -11,7 +11,7 @@ add_executable(unit_tests
   integrals/test_multipliers.cpp integrals/test_time_functions.cpp
   integrals/test_darboux.cpp
   solution/test_solution.cpp
-  control/test_equilibrium.cpp control/test_definite.cpp
+  control/test_equilibrium.cpp control/test_definite.cpp control/test_region.cpp
   emit/test_emit.cpp emit/test_code.cpp emit/test_names.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/lib/control/src)  # control's internal headers

@@ -187,6 +187,10 @@ class Ray {
   std::vector<double> x_, out_;
 };
 
+// A level below the best so far by more than rounding: of rays that tie (a symmetric H_d), the
+// first in their fixed order sets the limit, whatever the rounding of H_d's printed form.
+bool lower(double level, double best) { return std::isinf(best) || level < best - 1e-9 * std::abs(best); }
+
 Region not_estimated(std::string why) {
   Region r;
   r.reason = std::move(why);
@@ -280,7 +284,7 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
           else hi = mid, bad = m;
         }
         t_end[k] = lo;
-        if (good.H < best) {
+        if (lower(good.H, best)) {
           best = good.H;
           best_ray = k;
           r.limited_by = bad.why;
@@ -299,6 +303,7 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
       }
       if (t >= o.radius) {
         t_end[k] = t;
+        if (!lower(s.H, best)) break;
         best = s.H;
         best_ray = k;
         r.limited_by = RegionLimit::sampling_box;

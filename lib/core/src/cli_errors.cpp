@@ -36,6 +36,10 @@ UserError nothing_to_simulate(const Loc& l, std::string_view why) {
   return {"no_controller", l, fmt::format("nothing to simulate: {}", why)};
 }
 
+UserError no_region(const Loc& l, std::string_view why) {
+  return {"no_region", l, fmt::format("--from-region: no region-of-attraction estimate to start from: {}", why)};
+}
+
 UserError time_limit(const Loc& l, double seconds) {
   return {"timeout", l,
           fmt::format("the time limit of {} s was reached; nothing is reported that was not "

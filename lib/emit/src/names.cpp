@@ -1,7 +1,8 @@
-// The words for Status, Evidence, Stage and RegionLimit (see names.hpp).
+// The words for Status, Evidence, Stage, RegionLimit and simulate::Start (see names.hpp).
 #include "idapbc/emit/names.hpp"
 
 #include "idapbc/control/control.hpp"
+#include "idapbc/simulate/simulate.hpp"
 
 namespace idapbc::emit {
 
@@ -49,6 +50,15 @@ std::string_view name(control::RegionLimit l) {
     case RegionLimit::root: return "root argument zero";
     case RegionLimit::assume: return "assume";
     case RegionLimit::non_finite: return "H_d not finite";
+  }
+  return "unknown";
+}
+
+std::string_view name(simulate::Start s) {
+  switch (s) {
+    case simulate::Start::perturbation: return "perturbation";
+    case simulate::Start::given: return "x0";
+    case simulate::Start::region_boundary: return "region_boundary";
   }
   return "unknown";
 }

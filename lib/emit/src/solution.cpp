@@ -244,6 +244,7 @@ nlohmann::json simulation_json(const simulate::Simulation& s) {
   if (!s.reason.empty()) j["reason"] = s.reason;
   j["t_end"] = s.t_end;
   j["t_reached"] = s.t_reached;
+  j["start"] = name(s.start);
   j["x0"] = numbers(s.x0);
   j["x_star"] = numbers(s.x_star);
   j["initial_distance"] = s.initial_distance;
@@ -266,6 +267,11 @@ std::string simulation_text(const simulate::Simulation& s) {
     for (double x : v) r += (r.empty() ? "" : ", ") + fmt::format("{:.6g}", x);
     return "[" + r + "]";
   };
+  os << "  start: "
+     << (s.start == simulate::Start::region_boundary ? "on the boundary of the region-of-attraction estimate"
+         : s.start == simulate::Start::given         ? "x0 as given"
+                                                     : "x* perturbed")
+     << "\n";
   os << "  x0 = " << vec(s.x0) << ", x* = " << vec(s.x_star) << "\n";
   os << fmt::format("  distance to x*: {:.6g} -> {:.6g}  ({})\n", s.initial_distance, s.final_distance,
                     s.converged ? "converged" : "not converged");

@@ -86,6 +86,7 @@ Simulation simulate(const solution::Solution& sol, const control::Controller& c,
     s.x_star.push_back(*v);
   }
   s.x0 = o.x0;
+  s.start = o.x0.empty() ? Start::perturbation : o.start;
   if (s.x0.empty()) {
     // x* + delta_i, delta_i = 0.05 max(|x*_i|, 1) / sqrt(max(1, d2 H_d/dx_i^2)): a few per
     // cent of each coordinate, less along the stiff directions of H_d.

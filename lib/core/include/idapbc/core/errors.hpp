@@ -83,6 +83,7 @@ UserError cannot_write(const Loc&, std::string_view what);  // "the output file"
 std::string no_complete_solution(std::string_view status);
 UserError no_controller(const Loc&, std::string_view why);
 UserError nothing_to_simulate(const Loc&, std::string_view why);
+UserError no_region(const Loc&, std::string_view why);  // simulate --from-region
 UserError time_limit(const Loc&, double seconds);  // the watchdog
 UserError time_limit_in_stage(const Loc&, double seconds, std::string_view stage);
 UserError time_limit_before_simulation(const Loc&, double seconds, std::string_view stage);

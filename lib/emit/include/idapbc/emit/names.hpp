@@ -10,6 +10,9 @@
 namespace idapbc::control {
 enum class RegionLimit;  // control.hpp
 }  // namespace idapbc::control
+namespace idapbc::simulate {
+enum class Start;  // simulate.hpp
+}  // namespace idapbc::simulate
 
 namespace idapbc::emit {
 
@@ -27,5 +30,8 @@ std::string_view name(Stage s);
 // "H_d not increasing along a ray", "M_d not positive definite", "denominator zero",
 // "logarithm argument zero", "root argument zero", "assume", "H_d not finite".
 std::string_view name(control::RegionLimit l);
+
+// Where a simulation started: "perturbation", "x0", "region_boundary" (JSON simulation.start).
+std::string_view name(simulate::Start s);
 
 }  // namespace idapbc::emit

@@ -15,9 +15,14 @@
 
 namespace idapbc::simulate {
 
+// Where the simulation starts: x* perturbed (the default), a given x0, or the boundary point of
+// the region-of-attraction estimate (control::Region), which the caller puts in x0.
+enum class Start { perturbation, given, region_boundary };
+
 struct Options {
   double t_end = 300;
   std::vector<double> x0;      // empty: x* perturbed (see README)
+  Start start = Start::perturbation;  // what x0 is (reported); x0 empty: perturbation
   std::size_t samples = 2000;  // rows of the trajectory
   double abs_tol = 1e-10, rel_tol = 1e-8;
   std::size_t max_evaluations = 5000000;
@@ -27,6 +32,7 @@ struct Simulation {
   std::vector<std::string> columns;        // t, states, H_d, inputs
   std::vector<std::vector<double>> rows;   // one per sample
   std::vector<double> x0, x_star;
+  Start start = Start::perturbation;
   double t_end = 0, t_reached = 0;
   std::size_t evaluations = 0;
   double initial_distance = 0, final_distance = 0;
