@@ -82,7 +82,8 @@ std::vector<std::vector<double>> directions(std::size_t n, std::size_t count) {
   if (n <= 6)
     for (std::size_t mask = 0; mask < (std::size_t{1} << n) && d.size() < count; ++mask) {
       std::vector<double> v(n);
-      for (std::size_t i = 0; i < n; ++i) v[i] = ((mask >> i) & 1 ? -1.0 : 1.0) / std::sqrt(static_cast<double>(n));
+      for (std::size_t i = 0; i < n; ++i)
+        v[i] = ((mask >> i) & 1 ? -1.0 : 1.0) / std::sqrt(static_cast<double>(n));
       d.push_back(v);
     }
   const auto base = primes(n);
@@ -115,8 +116,15 @@ class Ray {
  public:
   Ray(const expr::Compiled& f, const std::vector<double>& x_star, const std::vector<double>& scale,
       const std::vector<Validity>& checks, std::size_t md_size, double H_star, std::size_t& samples)
-      : f_(f), x_star_(x_star), scale_(scale), checks_(checks), md_(md_size), H_star_(H_star), samples_(samples),
-        x_(x_star.size()), out_(f.size()) {}
+      : f_(f),
+        x_star_(x_star),
+        scale_(scale),
+        checks_(checks),
+        md_(md_size),
+        H_star_(H_star),
+        samples_(samples),
+        x_(x_star.size()),
+        out_(f.size()) {}
 
   std::vector<double> point(const std::vector<double>& d, double t) const {
     std::vector<double> x(x_star_.size());
@@ -133,9 +141,11 @@ class Ray {
     s.H = out_[0] - H_star_;
     for (std::size_t k = 0; k < checks_.size(); ++k) {
       double v = out_[1 + n + k];
-      if (checks_[k].sign != 0 && !(v * checks_[k].sign > 0)) return bad(s, checks_[k].kind, static_cast<int>(k));
+      if (checks_[k].sign != 0 && !(v * checks_[k].sign > 0))
+        return bad(s, checks_[k].kind, static_cast<int>(k));
     }
-    if (md_ > 0 && !positive_definite(&out_[1 + n + checks_.size()])) return bad(s, RegionLimit::M_d, -1);
+    if (md_ > 0 && !positive_definite(&out_[1 + n + checks_.size()]))
+      return bad(s, RegionLimit::M_d, -1);
     double slope = 0, norm = 0;
     for (std::size_t i = 0; i < n; ++i) {
       double g = out_[1 + i] * scale_[i];
@@ -189,7 +199,9 @@ class Ray {
 
 // A level below the best so far by more than rounding: of rays that tie (a symmetric H_d), the
 // first in their fixed order sets the limit, whatever the rounding of H_d's printed form.
-bool lower(double level, double best) { return std::isinf(best) || level < best - 1e-9 * std::abs(best); }
+bool lower(double level, double best) {
+  return std::isinf(best) || level < best - 1e-9 * std::abs(best);
+}
 
 Region not_estimated(std::string why) {
   Region r;
@@ -242,7 +254,9 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
         failure = e.what();
         return std::nullopt;
       });
-  if (!compiled) return not_estimated("H_d and the validity functions cannot be evaluated numerically: " + failure);
+  if (!compiled)
+    return not_estimated("H_d and the validity functions cannot be evaluated numerically: " +
+                         failure);
 
   // The signs at x*; a function that vanishes there (sqrt(q^2) at q* = 0) tells nothing and is
   // left out (sign 0).
@@ -280,8 +294,10 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
         for (int i = 0; i < o.bisections; ++i) {
           double mid = (lo + hi) / 2;
           Sample m = ray.at(d, mid);
-          if (m.good) lo = mid, good = m;
-          else hi = mid, bad = m;
+          if (m.good)
+            lo = mid, good = m;
+          else
+            hi = mid, bad = m;
         }
         t_end[k] = lo;
         if (lower(good.H, best)) {
@@ -289,7 +305,8 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
           best_ray = k;
           r.limited_by = bad.why;
           // dH_d/dt changes sign where the gradient (nearly) vanishes: another critical point.
-          if (bad.why == RegionLimit::not_increasing && bad.grad_norm < 1e-3 * std::max(gmax, good.grad_norm))
+          if (bad.why == RegionLimit::not_increasing &&
+              bad.grad_norm < 1e-3 * std::max(gmax, good.grad_norm))
             r.limited_by = RegionLimit::critical_point;
           r.limit_expression.reset();
           if (bad.which >= 0) r.limit_expression = checks[static_cast<std::size_t>(bad.which)].f;
@@ -340,8 +357,8 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
 }
 
 Region estimate_region(const model::Model& m, const Law& law, const Equilibrium& e,
-                       const std::optional<GiNaC::matrix>& M_d, const std::optional<GiNaC::matrix>& M_inverse,
-                       const Deadline& deadline) {
+                       const std::optional<GiNaC::matrix>& M_d,
+                       const std::optional<GiNaC::matrix>& M_inverse, const Deadline& deadline) {
   RegionProblem p;
   p.H_d = law.H_d;
   p.scanned = law.u;

@@ -6,24 +6,27 @@
 // states) and holds no other critical point of H_d. In Omega_c, H_d is a Lyapunov function of
 // the closed loop, so trajectories starting there stay there (LaSalle).
 //
-// Sampled, not proved. Along rays x(t) = x* + t S d from x* (S = diag(max(|x*_i|, 1)), the
-// directions d: the 2n axes, the 2^n diagonals for n <= 6, then Halton points of [-1, 1]^n
-// normalised, 256 in all; n = 1 has 2), t on a geometric grid from 1e-3 to the sampling radius
-// 10, each ray is walked out to its first bad point: a validity function with another sign than
-// at x*, M_d not positive definite (Cholesky), a non-finite value, or dH_d/dt <= 0 (the rule
-// that makes the answer conservative: where H_d increases strictly along every ray up to a
-// level, the part of the sublevel set reached along the rays is star-shaped, holds no critical
-// point, and its boundary lies on the level set, so it is the component). The first bad point
-// is found by bisection between grid points, and the ray's level is H_d there minus H_d(x*);
-// reaching the radius counts as a limit ("sampling box"). c is 0.9 times the smallest level
-// over the rays: a margin for the directions between them. Between grid points nothing is
-// checked, so a limit narrower than a grid step can be missed; a denominator that only touches
-// zero (a double root) is seen only through H_d.
+// Sampled, not proved. Rays x(t) = x* + t S d from x*, S = diag(max(|x*_i|, 1)); directions d:
+// the 2n axes, the 2^n diagonals for n <= 6, then Halton points of [-1, 1]^n normalised, 256 in
+// all (n = 1: 2). Along each, t on a geometric grid (ratio 1.12) from 1e-3 to the sampling
+// radius 10, to the first bad point: a validity function with another sign than at x*, M_d not
+// positive definite (Cholesky), a non-finite value, or dH_d/dt <= 0. That last rule makes the
+// answer conservative: where H_d increases strictly along every ray up to a level, the part of
+// the sublevel set reached along the rays is star-shaped, holds no critical point, and its
+// boundary lies on the level set, so it is the component. The first bad point is found by
+// bisection between grid points, and the ray's level is H_d there minus H_d(x*); reaching the
+// radius counts as a limit ("sampling box"); a ray is left as soon as H_d exceeds the smallest
+// level found so far (it cannot lower it). c is 0.9 times the smallest level over the rays: a
+// margin for the directions between them. Between grid points nothing is checked, so a limit
+// narrower than a grid step can be missed; a denominator that only touches zero (a double
+// root) is seen only through H_d.
 //
 // The box is the extent of the points where each ray crosses the level c (by bisection, H_d
 // being increasing there); the boundary point is that crossing on the ray that set the limit.
-// The work is bounded by the number of evaluations (at most 256 rays x (120 grid points + 60
-// bisection steps)), never by time, so the answer is the same in every run.
+// Near a pole where H_d grows without bound (log(x1)^2 as x1 -> 0), the level is H_d at the last
+// bisection point before it: an underestimate, the safe side. The work is bounded by the number
+// of evaluations (at most 256 rays x (82 grid points + 24 bisection steps + 20 for the box)),
+// never by time, so the answer is the same in every run: about 5-20 ms on the shipped specs.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -49,19 +52,20 @@ struct RegionProblem {
 
 struct RegionOptions {
   std::size_t rays = 256;
-  double radius = 10;       // in units of max(|x*_i|, 1)
+  double radius = 10;  // in units of max(|x*_i|, 1)
   double first_step = 1e-3;
-  double growth = 1.08;     // of the geometric grid along a ray
-  double margin = 0.9;      // c = margin * the smallest level found
-  int bisections = 30;
+  double growth = 1.12;  // of the geometric grid along a ray
+  double margin = 0.9;   // c = margin * the smallest level found
+  int bisections = 24;
 };
 
-Region estimate_region(const RegionProblem& p, const Deadline& deadline, const RegionOptions& o = {});
+Region estimate_region(const RegionProblem& p, const Deadline& deadline,
+                       const RegionOptions& o = {});
 
 // The problem for a chosen law of the control stage: H_d and u of `law`, the plant's H (PCH)
 // or M^-1 (mechanical) scanned too, M_d when given.
 Region estimate_region(const model::Model& m, const Law& law, const Equilibrium& e,
-                       const std::optional<GiNaC::matrix>& M_d, const std::optional<GiNaC::matrix>& M_inverse,
-                       const Deadline& deadline);
+                       const std::optional<GiNaC::matrix>& M_d,
+                       const std::optional<GiNaC::matrix>& M_inverse, const Deadline& deadline);
 
 }  // namespace idapbc::control::detail

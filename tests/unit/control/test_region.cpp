@@ -71,7 +71,7 @@ TEST(Region, DenominatorOfTheLawLimitsTheLevel) {
   p.scanned = {1 / (x - 1)};
   auto r = estimate_region(p, Deadline());
   ASSERT_TRUE(r.estimated) << r.reason;
-  EXPECT_NEAR(r.limit_level, 0.5, 1e-8);
+  EXPECT_NEAR(r.limit_level, 0.5, 1e-6);
   EXPECT_EQ(r.limited_by, RegionLimit::denominator);
   ASSERT_TRUE(r.limit_expression.has_value());
   EXPECT_EQUIV(*r.limit_expression, x - 1);
@@ -84,11 +84,11 @@ TEST(Region, LogarithmAndRootArguments) {
   p.scanned = {GiNaC::log(2 + x), GiNaC::sqrt(3 - x)};
   auto r = estimate_region(p, Deadline());
   ASSERT_TRUE(r.estimated) << r.reason;
-  EXPECT_NEAR(r.limit_level, 2.0, 1e-8);
+  EXPECT_NEAR(r.limit_level, 2.0, 1e-6);
   EXPECT_EQ(r.limited_by, RegionLimit::logarithm);
   p.scanned = {GiNaC::sqrt(3 - x)};
   r = estimate_region(p, Deadline());
-  EXPECT_NEAR(r.limit_level, 4.5, 1e-8);
+  EXPECT_NEAR(r.limit_level, 4.5, 1e-6);
   EXPECT_EQ(r.limited_by, RegionLimit::root);
 }
 
@@ -100,7 +100,7 @@ TEST(Region, ParametersAreSubstitutedFirst) {
   p.parameters = {{k, 2}};
   auto r = estimate_region(p, Deadline());
   ASSERT_TRUE(r.estimated) << r.reason;
-  EXPECT_NEAR(r.limit_level, 2.0, 1e-8);
+  EXPECT_NEAR(r.limit_level, 2.0, 1e-6);
   // Without a value for k there is nothing to evaluate: said, not guessed.
   p.parameters.clear();
   r = estimate_region(p, Deadline());
@@ -116,7 +116,7 @@ TEST(Region, AssumedPositiveStateLimitsTheLevel) {
   p.positive = {x};
   auto r = estimate_region(p, Deadline());
   ASSERT_TRUE(r.estimated) << r.reason;
-  EXPECT_NEAR(r.limit_level, 0.5, 1e-8);
+  EXPECT_NEAR(r.limit_level, 0.5, 1e-6);
   EXPECT_EQ(r.limited_by, RegionLimit::assume);
   EXPECT_GT(r.lo[0], 0.0);
 }
@@ -149,7 +149,8 @@ TEST(Region, ASaddleBetweenTheRaysIsCoveredByTheMargin) {
   // level 1/6, on none of the sampled rays. The rays near it see a slightly higher level; the
   // margin must bring c below the true 1/6.
   GiNaC::symbol x("x"), y("y");
-  const GiNaC::ex u = x * std::cos(0.3) + y * std::sin(0.3), v = -x * std::sin(0.3) + y * std::cos(0.3);
+  const GiNaC::ex u = x * std::cos(0.3) + y * std::sin(0.3),
+                  v = -x * std::sin(0.3) + y * std::cos(0.3);
   RegionProblem p;
   p.H_d = GiNaC::pow(u, 2) / 2 - GiNaC::pow(u, 3) / 3 + GiNaC::pow(v, 2);
   p.coordinates = {x, y};
@@ -159,7 +160,8 @@ TEST(Region, ASaddleBetweenTheRaysIsCoveredByTheMargin) {
   EXPECT_GE(r.limit_level, 1.0 / 6 - 1e-9);  // a sampled estimate can only be too high
   EXPECT_LT(r.limit_level, 1.05 / 6);
   EXPECT_LT(r.level, 1.0 / 6);
-  EXPECT_TRUE(r.limited_by == RegionLimit::not_increasing || r.limited_by == RegionLimit::critical_point);
+  EXPECT_TRUE(r.limited_by == RegionLimit::not_increasing ||
+              r.limited_by == RegionLimit::critical_point);
 }
 
 TEST(Region, SameAnswerEveryRun) {
@@ -177,11 +179,12 @@ TEST(Region, SameAnswerEveryRun) {
 }
 
 TEST(Region, ReportedWithEveryChosenLaw) {
-  auto r = pipeline::run_solve({"t.yaml",
-                                "name: t\nstates: [x1, x2]\n"
-                                "H: \"x1^2/2 + x2^2/2\"\nJ: [[0, 1], [-1, 0]]\ng: [[0], [1]]\n"
-                                "design:\n  R_d: [[0, 0], [0, 1]]\n  equilibrium: {x1: 1, x2: 0}\n"},
-                               Deadline(30));
+  auto r =
+      pipeline::run_solve({"t.yaml",
+                           "name: t\nstates: [x1, x2]\n"
+                           "H: \"x1^2/2 + x2^2/2\"\nJ: [[0, 1], [-1, 0]]\ng: [[0], [1]]\n"
+                           "design:\n  R_d: [[0, 0], [0, 1]]\n  equilibrium: {x1: 1, x2: 0}\n"},
+                          Deadline(30));
   ASSERT_TRUE(r.controller && r.controller->chosen);
   const auto& region = r.controller->equilibrium.region;
   ASSERT_TRUE(region.has_value());
@@ -190,7 +193,8 @@ TEST(Region, ReportedWithEveryChosenLaw) {
   ASSERT_EQ(region->boundary_point.size(), 2u);
   // The boundary point is on the level set H_d = H_d(x*) + c.
   const auto& e = r.controller->equilibrium;
-  GiNaC::exmap at{{e.coordinates[0], region->boundary_point[0]}, {e.coordinates[1], region->boundary_point[1]}};
+  GiNaC::exmap at{{e.coordinates[0], region->boundary_point[0]},
+                  {e.coordinates[1], region->boundary_point[1]}};
   double H0 = *expr::evaluate(r.controller->chosen->H_d, e.point);
   double H1 = *expr::evaluate(r.controller->chosen->H_d, at);
   EXPECT_NEAR(H1 - H0, region->level, 1e-4 * region->level);
