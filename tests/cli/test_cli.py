@@ -223,6 +223,67 @@ class Cli(unittest.TestCase):
             self.assertEqual(p.returncode, 2)
             self.assertIn("--x0: 'a' is not a number", p.stderr)
 
+    # Issue 13, item 4: every shipped spec whose equilibrium is assigned reports its region of
+    # attraction estimate; the others say why there is no law (and so no region).
+    def test_region_on_every_shipped_spec_with_an_equilibrium(self):
+        import yaml
+        assigned = []
+        for spec in shipped():
+            with open(spec) as fh:
+                if "equilibrium" not in (yaml.safe_load(fh).get("design") or {}):
+                    continue
+            j = json.loads(run("solve", spec, "--format", "json").stdout)
+            eq = j.get("equilibrium")
+            if eq is None or not eq["assignable"]:
+                self.assertNotIn("region", eq or {}, spec)
+                continue
+            assigned.append(os.path.basename(spec))
+            r = eq["region"]
+            self.assertTrue(r["estimated"], (spec, r))
+            self.assertGreater(r["level"], 0, spec)
+            self.assertLessEqual(r["level"], r["limit_level"], spec)
+            self.assertEqual(sorted(r["box"]), sorted(r["boundary_point"]), spec)
+            self.assertLessEqual(set(eq["x"]), set(r["box"]), spec)  # mechanical: q and p
+            for name, (lo, hi) in r["box"].items():
+                self.assertLessEqual(lo, r["boundary_point"][name], (spec, name))
+                self.assertLessEqual(r["boundary_point"][name], hi, (spec, name))
+            text = run("solve", spec).stdout
+            self.assertIn("region of attraction (estimate): H_d <= H_d(x*) + ", text)
+        self.assertGreaterEqual(len(assigned), 4, assigned)
+
+    # simulate --from-region starts on the estimate's boundary (H_d(x0) = H_d(x*) + c) and
+    # converges where the default start does; cable_spatial keeps its undamped z oscillation
+    # (README), but H_d still decreases from the boundary.
+    def test_simulate_from_the_region_boundary(self):
+        for name, converges in (("cable_planar", True), ("mems_switch", True), ("cable_spatial", False)):
+            spec = os.path.join(SPECS, name + ".yaml")
+            with tempfile.TemporaryDirectory() as d:
+                p = run("simulate", spec, "--from-region", "--format", "json", cwd=d)
+                self.assertEqual(p.returncode, 0 if converges else 1, (name, p.stderr))
+                j = json.loads(p.stdout)
+                sim, r = j["simulation"], j["equilibrium"]["region"]
+                self.assertEqual(sim["start"], "region_boundary")
+                self.assertEqual(sorted(sim["x0"]), sorted(r["boundary_point"].values()))
+                self.assertTrue(sim["H_d_decreasing"], name)
+                self.assertIs(sim["converged"], converges, name)
+                p = run("simulate", spec, "--from-region", "--t-end", "1", cwd=d)
+                self.assertIn("start: on the boundary of the region-of-attraction estimate", p.stdout)
+                self.assertIn("from the boundary of the region estimate",
+                              open(os.path.join(d, name + "_sim.svg")).read())
+
+    def test_simulate_from_region_with_x0_is_a_usage_error(self):
+        with tempfile.TemporaryDirectory() as d:
+            p = run("simulate", os.path.join(SPECS, "cable_planar.yaml"), "--from-region", "--x0",
+                    "1,2,3,4,5,6", cwd=d)
+            self.assertEqual(p.returncode, 2)
+            self.assertEqual(p.stderr, "idapbc: error[usage]: --x0 excludes --from-region; see "
+                                       "'idapbc --help'\n")
+            self.assertEqual(os.listdir(d), [])
+            # no law, no region: the reason why there is no law
+            p = run("simulate", os.path.join(SPECS, "maglev.yaml"), "--from-region", cwd=d)
+            self.assertEqual(p.returncode, 1)
+            self.assertIn("error[no_controller]: nothing to simulate: ", p.stderr)
+
     @unittest.skipIf("ASAN_OPTIONS" in os.environ, "the limit is off under AddressSanitizer")
     def test_memory_limit_is_a_clear_error(self):
         p = run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--memory-limit", "16")

@@ -17,11 +17,13 @@ namespace {
 
 using GiNaC::ex;
 
-// A function that must keep at every point of the region the sign it has at x*.
+// A function that must keep at every point of the region the sign it has at x*, and a part of
+// its size there (floor = RegionOptions::floor |f(x*)|).
 struct Validity {
   RegionLimit kind;
   ex f;
   double sign = 1;
+  double floor = 0;
 };
 
 void add(std::vector<Validity>& out, RegionLimit kind, const ex& f) {
@@ -141,11 +143,14 @@ class Ray {
     s.H = out_[0] - H_star_;
     for (std::size_t k = 0; k < checks_.size(); ++k) {
       double v = out_[1 + n + k];
-      if (checks_[k].sign != 0 && !(v * checks_[k].sign > 0))
+      if (checks_[k].sign != 0 && !(v * checks_[k].sign > checks_[k].floor))
         return bad(s, checks_[k].kind, static_cast<int>(k));
     }
-    if (md_ > 0 && !positive_definite(&out_[1 + n + checks_.size()]))
-      return bad(s, RegionLimit::M_d, -1);
+    if (md_ > 0) {
+      auto d = pivots(&out_[1 + n + checks_.size()]);
+      for (std::size_t j = 0; j < md_; ++j)
+        if (!(d[j] > md_floor_[j])) return bad(s, RegionLimit::M_d, -1);
+    }
     double slope = 0, norm = 0;
     for (std::size_t i = 0; i < n; ++i) {
       double g = out_[1 + i] * scale_[i];
@@ -166,27 +171,32 @@ class Ray {
     s.which = which;
     return s;
   }
-  // Cholesky on the row-major upper triangle of M_d: every pivot positive.
-  bool positive_definite(const double* upper) const {
+
+ public:
+  // The pivots of a Cholesky factorisation of M_d (its row-major upper triangle): all positive
+  // iff M_d is positive definite; after the first that is not, the rest are left 0.
+  std::vector<double> pivots(const double* upper) const {
     const std::size_t m = md_;
-    std::vector<double> a(m * m);
+    std::vector<double> a(m * m), d(m, 0.0);
     for (std::size_t i = 0, k = 0; i < m; ++i)
       for (std::size_t j = i; j < m; ++j, ++k) a[i * m + j] = a[j * m + i] = upper[k];
     for (std::size_t j = 0; j < m; ++j) {
-      double d = a[j * m + j];
-      for (std::size_t k = 0; k < j; ++k) d -= a[j * m + k] * a[j * m + k];
-      if (!(d > 0)) return false;
-      d = std::sqrt(d);
-      a[j * m + j] = d;
+      d[j] = a[j * m + j];
+      for (std::size_t k = 0; k < j; ++k) d[j] -= a[j * m + k] * a[j * m + k];
+      if (!(d[j] > 0)) return d;
+      double r = std::sqrt(d[j]);
+      a[j * m + j] = r;
       for (std::size_t i = j + 1; i < m; ++i) {
         double v = a[i * m + j];
         for (std::size_t k = 0; k < j; ++k) v -= a[i * m + k] * a[j * m + k];
-        a[i * m + j] = v / d;
+        a[i * m + j] = v / r;
       }
     }
-    return true;
+    return d;
   }
+  void set_md_floor(std::vector<double> floor) { md_floor_ = std::move(floor); }
 
+ private:
   const expr::Compiled& f_;
   const std::vector<double>& x_star_;
   const std::vector<double>& scale_;
@@ -195,6 +205,7 @@ class Ray {
   double H_star_;
   std::size_t& samples_;
   std::vector<double> x_, out_;
+  std::vector<double> md_floor_;
 };
 
 // A level below the best so far by more than rounding: of rays that tie (a symmetric H_d), the
@@ -267,6 +278,7 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
   for (std::size_t k = 0; k < checks.size(); ++k) {
     double v = out[1 + n + k];
     checks[k].sign = !std::isfinite(v) || v == 0 ? 0 : v > 0 ? 1 : -1;
+    checks[k].floor = o.floor * std::abs(v);
   }
 
   Region r;
@@ -274,6 +286,11 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
   const auto dirs = directions(n, o.rays);
   r.rays = dirs.size();
   Ray ray(*compiled, x_star, scale, checks, md, H_star, r.samples);
+  if (md > 0) {
+    auto d = ray.pivots(&out[1 + n + checks.size()]);
+    for (double& v : d) v *= o.floor;
+    ray.set_md_floor(std::move(d));
+  }
 
   // Each ray walked out to its first bad point, or until H_d exceeds the smallest level found
   // so far (that ray cannot lower it, and H_d increases up to there).

@@ -9,24 +9,24 @@
 // Sampled, not proved. Rays x(t) = x* + t S d from x*, S = diag(max(|x*_i|, 1)); directions d:
 // the 2n axes, the 2^n diagonals for n <= 6, then Halton points of [-1, 1]^n normalised, 256 in
 // all (n = 1: 2). Along each, t on a geometric grid (ratio 1.12) from 1e-3 to the sampling
-// radius 10, to the first bad point: a validity function with another sign than at x*, M_d not
-// positive definite (Cholesky), a non-finite value, or dH_d/dt <= 0. That last rule makes the
-// answer conservative: where H_d increases strictly along every ray up to a level, the part of
-// the sublevel set reached along the rays is star-shaped, holds no critical point, and its
-// boundary lies on the level set, so it is the component. The first bad point is found by
-// bisection between grid points, and the ray's level is H_d there minus H_d(x*); reaching the
-// radius counts as a limit ("sampling box"); a ray is left as soon as H_d exceeds the smallest
-// level found so far (it cannot lower it). c is 0.9 times the smallest level over the rays: a
-// margin for the directions between them. Between grid points nothing is checked, so a limit
-// narrower than a grid step can be missed; a denominator that only touches zero (a double
-// root) is seen only through H_d.
+// radius 10, to the first bad point: a validity function with another sign than at x* or below
+// 1% of its size there (so that u stays bounded, and the pole of a logarithm, where H_d grows
+// only like log^2, is kept at a distance), M_d with a Cholesky pivot below 1% of its value at
+// x*, a non-finite value, or dH_d/dt <= 0. That last rule makes the answer conservative: where H_d
+// increases strictly along every ray up to a level, the part of the sublevel set reached along the
+// rays is star-shaped, holds no critical point, and its boundary lies on the level set, so it is
+// the component. The first bad point is found by bisection between grid points, and the ray's level
+// is H_d there minus H_d(x*); reaching the radius counts as a limit ("sampling box"); a ray is left
+// as soon as H_d exceeds the smallest level found so far (it cannot lower it). c is 0.9 times the
+// smallest level over the rays: a margin for the directions between them. Between grid points
+// nothing is checked, so a limit narrower than a grid step can be missed; a denominator that only
+// touches zero (a double root) is seen only through H_d.
 //
 // The box is the extent of the points where each ray crosses the level c (by bisection, H_d
 // being increasing there); the boundary point is that crossing on the ray that set the limit.
-// Near a pole where H_d grows without bound (log(x1)^2 as x1 -> 0), the level is H_d at the last
-// bisection point before it: an underestimate, the safe side. The work is bounded by the number
-// of evaluations (at most 256 rays x (82 grid points + 24 bisection steps + 20 for the box)),
-// never by time, so the answer is the same in every run: about 5-20 ms on the shipped specs.
+// The work is bounded by the number of evaluations (at most 256 rays x (82 grid points + 24
+// bisection steps + 20 for the box)), never by time, so the answer is the same in every run:
+// about 5-20 ms on the shipped specs.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -56,6 +56,7 @@ struct RegionOptions {
   double first_step = 1e-3;
   double growth = 1.12;  // of the geometric grid along a ray
   double margin = 0.9;   // c = margin * the smallest level found
+  double floor = 0.01;   // a validity function keeps this part of its size at x* (M_d: pivots)
   int bisections = 24;
 };
 

@@ -44,10 +44,10 @@ std::string_view name(control::RegionLimit l) {
     case RegionLimit::sampling_box: return "sampling box";
     case RegionLimit::critical_point: return "another critical point";
     case RegionLimit::not_increasing: return "H_d not increasing along a ray";
-    case RegionLimit::M_d: return "M_d not positive definite";
-    case RegionLimit::denominator: return "denominator zero";
-    case RegionLimit::logarithm: return "logarithm argument zero";
-    case RegionLimit::root: return "root argument zero";
+    case RegionLimit::M_d: return "M_d nearly singular";
+    case RegionLimit::denominator: return "denominator near zero";
+    case RegionLimit::logarithm: return "logarithm argument near zero";
+    case RegionLimit::root: return "root argument near zero";
     case RegionLimit::assume: return "assume";
     case RegionLimit::non_finite: return "H_d not finite";
   }

@@ -65,42 +65,43 @@ TEST(Region, SaddleInTwoDimensions) {
 }
 
 TEST(Region, DenominatorOfTheLawLimitsTheLevel) {
-  // H_d = x^2/2 is fine everywhere, but u = 1/(x - 1) has a pole at x = 1 (level 1/2).
+  // H_d = x^2/2 is fine everywhere, but u = 1/(x - 1) has a pole at x = 1; the region keeps
+  // 1% of the denominator's value at x* (x <= 0.99: the level 0.99^2/2).
   GiNaC::symbol x("x");
   auto p = one_dimensional(x, GiNaC::pow(x, 2) / 2);
   p.scanned = {1 / (x - 1)};
   auto r = estimate_region(p, Deadline());
   ASSERT_TRUE(r.estimated) << r.reason;
-  EXPECT_NEAR(r.limit_level, 0.5, 1e-6);
+  EXPECT_NEAR(r.limit_level, 0.99 * 0.99 / 2, 1e-6);
   EXPECT_EQ(r.limited_by, RegionLimit::denominator);
   ASSERT_TRUE(r.limit_expression.has_value());
   EXPECT_EQUIV(*r.limit_expression, x - 1);
 }
 
 TEST(Region, LogarithmAndRootArguments) {
-  // log(2 + x) needs x > -2 (level 2); sqrt(3 - x) needs x < 3 (level 4.5).
+  // log(2 + x) needs 2 + x >= 0.02 (x >= -1.98); sqrt(3 - x) needs 3 - x >= 0.03 (x <= 2.97).
   GiNaC::symbol x("x");
   auto p = one_dimensional(x, GiNaC::pow(x, 2) / 2);
   p.scanned = {GiNaC::log(2 + x), GiNaC::sqrt(3 - x)};
   auto r = estimate_region(p, Deadline());
   ASSERT_TRUE(r.estimated) << r.reason;
-  EXPECT_NEAR(r.limit_level, 2.0, 1e-6);
+  EXPECT_NEAR(r.limit_level, 1.98 * 1.98 / 2, 1e-6);
   EXPECT_EQ(r.limited_by, RegionLimit::logarithm);
   p.scanned = {GiNaC::sqrt(3 - x)};
   r = estimate_region(p, Deadline());
-  EXPECT_NEAR(r.limit_level, 4.5, 1e-6);
+  EXPECT_NEAR(r.limit_level, 2.97 * 2.97 / 2, 1e-6);
   EXPECT_EQ(r.limited_by, RegionLimit::root);
 }
 
 TEST(Region, ParametersAreSubstitutedFirst) {
-  // 1/(x - k) with k = 2: the pole is at the level 2.
+  // 1/(x - k) with k = 2: the pole at x = 2, kept at 1% of |x* - k| (x <= 1.98).
   GiNaC::symbol x("x"), k("k");
   auto p = one_dimensional(x, GiNaC::pow(x, 2) / 2);
   p.scanned = {1 / (x - k)};
   p.parameters = {{k, 2}};
   auto r = estimate_region(p, Deadline());
   ASSERT_TRUE(r.estimated) << r.reason;
-  EXPECT_NEAR(r.limit_level, 2.0, 1e-6);
+  EXPECT_NEAR(r.limit_level, 1.98 * 1.98 / 2, 1e-6);
   // Without a value for k there is nothing to evaluate: said, not guessed.
   p.parameters.clear();
   r = estimate_region(p, Deadline());
@@ -109,14 +110,14 @@ TEST(Region, ParametersAreSubstitutedFirst) {
 }
 
 TEST(Region, AssumedPositiveStateLimitsTheLevel) {
-  // x* = 1, H_d = (x - 1)^2/2, x assumed positive: x = 0 at the level 1/2 (x = 11, the
-  // sampling box, is much higher).
+  // x* = 1, H_d = (x - 1)^2/2, x assumed positive: x = 0.01 (1% of x*) at the level 0.99^2/2
+  // (x = 11, the sampling box, is much higher).
   GiNaC::symbol x("x");
   auto p = one_dimensional(x, GiNaC::pow(x - 1, 2) / 2, 1);
   p.positive = {x};
   auto r = estimate_region(p, Deadline());
   ASSERT_TRUE(r.estimated) << r.reason;
-  EXPECT_NEAR(r.limit_level, 0.5, 1e-6);
+  EXPECT_NEAR(r.limit_level, 0.99 * 0.99 / 2, 1e-6);
   EXPECT_EQ(r.limited_by, RegionLimit::assume);
   EXPECT_GT(r.lo[0], 0.0);
 }
@@ -131,7 +132,8 @@ TEST(Region, UnboundedCaseIsCappedByTheSamplingBox) {
 }
 
 TEST(Region, KineticInertiaMustStayPositiveDefinite) {
-  // M_d(q) = 1 - q^2/4 is positive for |q| < 2; H_d = p^2/2 + q^2/2 alone would not see it.
+  // M_d(q) = 1 - q^2/4 is positive for |q| < 2, and keeps 1% of its value at q* = 0 for
+  // q^2 <= 3.96; H_d = p^2/2 + q^2/2 alone would not see it.
   GiNaC::symbol q("q"), p("p");
   RegionProblem pr;
   pr.H_d = GiNaC::pow(p, 2) / 2 + GiNaC::pow(q, 2) / 2;
@@ -140,7 +142,7 @@ TEST(Region, KineticInertiaMustStayPositiveDefinite) {
   pr.M_d = GiNaC::matrix{{1 - GiNaC::pow(q, 2) / 4}};
   auto r = estimate_region(pr, Deadline());
   ASSERT_TRUE(r.estimated) << r.reason;
-  EXPECT_NEAR(r.limit_level, 2.0, 1e-7);
+  EXPECT_NEAR(r.limit_level, 3.96 / 2, 1e-6);
   EXPECT_EQ(r.limited_by, RegionLimit::M_d);
 }
 

@@ -41,11 +41,11 @@ enum class RegionLimit {
   sampling_box,    // the ray reached the edge of the sampling box
   critical_point,  // grad H_d (nearly) vanishes: another critical point of H_d
   not_increasing,  // H_d stops increasing along the ray (a saddle or ridge nearby)
-  M_d,             // M_d(q) no longer positive definite
-  denominator,     // a denominator of H_d, u or the plant crosses zero
-  logarithm,       // a logarithm's argument crosses zero
-  root,            // the base of a non-integer power (sqrt) crosses zero
-  assume,          // a state of the spec's assume (positive, nonzero) leaves its set
+  M_d,             // M_d(q) (nearly) singular: a Cholesky pivot below 1% of its value at x*
+  denominator,     // a denominator of H_d, u or the plant near zero (below 1% of its value at x*)
+  logarithm,       // a logarithm's argument near zero
+  root,            // the base of a non-integer power (sqrt) near zero
+  assume,          // a state of the spec's assume (positive, nonzero) near 0
   non_finite,      // H_d or its gradient is not finite
 };
 

@@ -27,8 +27,9 @@ std::string_view name(Evidence e);
 std::string_view name(Stage s);
 
 // What limited the region-of-attraction estimate: "sampling box", "another critical point",
-// "H_d not increasing along a ray", "M_d not positive definite", "denominator zero",
-// "logarithm argument zero", "root argument zero", "assume", "H_d not finite".
+// "H_d not increasing along a ray", "M_d nearly singular", "denominator near zero",
+// "logarithm argument near zero", "root argument near zero", "assume", "H_d not finite"
+// ("near": below 1% of the value at x*).
 std::string_view name(control::RegionLimit l);
 
 // Where a simulation started: "perturbation", "x0", "region_boundary" (JSON simulation.start).
