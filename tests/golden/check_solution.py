@@ -42,7 +42,10 @@ Nothing the tool claims is trusted (its `verified` flag in particular).  For eve
   - H_d == H_d_general (and V_d) with Phi := equilibrium.Phi; equilibrium.x == the spec's x*;
   - grad H_d(x*) = 0 (symbolic if cheap, always numerically at the parameter values, 1e-9);
   - the Hessian of H_d at x* is positive definite (mpmath eigsy) and equals
-    hessian_eigenvalues to 1e-6 relative.
+    hessian_eigenvalues to 1e-6 relative;
+  - equilibrium.region (a sampled estimate, not re-derived): x* and boundary_point inside
+    box, H_d(boundary_point) - H_d(x*) == level (1e-3 relative), H_d increasing at 40 points
+    of the segment from x* to boundary_point, level <= limit_level.
   The identities are checked at 20 random points (random parameter values, every fourth
   point at the spec's values), mpmath at 30 digits, relative tolerance 1e-15.
   When it is false: `reason` must be non-empty; with H_d0 = H_d_general (PCH) or V_d
@@ -998,6 +1001,7 @@ class ControllerCheck:
         ok &= self.x_consistency(eqj)
         ok &= self.grad_zero(Hd)
         ok &= self.hessian(Hd, eqj)
+        ok &= self.region(Hd, eqj)
         return "assignable: " + ("all controller checks passed" if ok else "FAILED")
 
     # PCH: (J - R) grad H + g u == (J_d - R_d) grad H_d and the matching PDEs
@@ -1305,6 +1309,74 @@ class ControllerCheck:
         rep.note(f"Hessian of H_d at x* positive definite, eigenvalues "
                  f"{[mpmath.nstr(v, 6) for v in ev]} agree with the JSON")
         return True
+
+    # equilibrium.region, a sampled estimate (issue 13): not re-derived, but held against H_d:
+    # x* and the boundary point in the box, H_d(boundary point) = H_d(x*) + level, and H_d
+    # increasing along the segment from x* to the boundary point (the rule along that ray).
+    def region(self, Hd, eqj):
+        cs, rep = self.cs, self.rep
+        r = eqj.get("region")
+        if r is None:
+            return True
+        if not isinstance(r, dict) or not isinstance(r.get("estimated"), bool):
+            rep.fail(f"equilibrium.region is not an object with `estimated`: {r!r}")
+            return False
+        if not r["estimated"]:
+            if not r.get("reason"):
+                rep.fail("equilibrium.region is not estimated, without a `reason`")
+                return False
+            rep.note(f"equilibrium.region not estimated: {r['reason']}")
+            return True
+        names = [str(c) for c in cs.coords]
+        bp, box = r.get("boundary_point"), r.get("box")
+        if not isinstance(bp, dict) or not isinstance(box, dict) or set(bp) != set(names) \
+                or set(box) != set(names):
+            rep.fail(f"equilibrium.region: box and boundary_point must name {names}")
+            return False
+        level, limit = r.get("level"), r.get("limit_level")
+        if not isinstance(level, (int, float)) or not isinstance(limit, (int, float)) \
+                or not 0 <= level <= limit:
+            rep.fail(f"equilibrium.region: level {level!r} not in [0, limit_level {limit!r}]")
+            return False
+        try:
+            pt = self.xstar_point()
+        except Fail as exc:
+            rep.note(f"equilibrium.region check skipped: {exc}")
+            return True
+        ok = True
+        for c, name in zip(cs.coords, names):
+            lo, hi = box[name]
+            slack = 1e-9 * max(1.0, abs(lo), abs(hi))
+            if not (lo - slack <= float(pt[c]) <= hi + slack
+                    and lo - slack <= bp[name] <= hi + slack):
+                rep.fail(f"equilibrium.region: x* or the boundary point outside the box in {name}",
+                         claim=True)
+                ok = False
+        syms = sorted(free_syms([Hd]) | set(cs.coords), key=str)
+        f = NumFn([Hd], syms)
+        with mpmath.workdps(CDPS):
+            H0 = f(pt)[0]
+            prev = H0
+            for k in range(1, 41):
+                t = mpmath.mpf(k) / 40
+                at = dict(pt)
+                for c, name in zip(cs.coords, names):
+                    at[c] = pt[c] + t * (mpmath.mpf(bp[name]) - pt[c])
+                Hk = f(at)[0]
+                if not Hk > prev:
+                    rep.fail(f"equilibrium.region: H_d does not increase from x* to the boundary "
+                             f"point (at {k}/40 of the way)", claim=True)
+                    return False
+                prev = Hk
+            rise = prev - H0
+        if abs(rise - level) > 1e-3 * max(abs(level), 1e-9):
+            rep.fail(f"equilibrium.region: H_d(boundary_point) - H_d(x*) = {mpmath.nstr(rise, 8)}, "
+                     f"not the level {level}", claim=True)
+            return False
+        if ok:
+            rep.note(f"equilibrium.region: H_d(boundary_point) - H_d(x*) = level {level:.6g}, "
+                     f"H_d increasing on the way, x* and the point in the box")
+        return ok
 
     # -- not assignable with the spec's own Phi: confirm that this Phi fails
     def user_phi_fails(self, g, apps, eqj):
@@ -1718,7 +1790,13 @@ SELF_PCH_GOOD = {
                    "H_d_general": "x1^2/2 + x2^2/2 + Phi(x1)"},
     "equilibrium": {"assignable": True, "x": {"x1": "c", "x2": "0"},
                     "Phi": "-c*xi1 + (xi1 - c)^2/2", "a": ["-c"], "grad_zero": True,
-                    "hessian_positive": True, "hessian_eigenvalues": [1.0, 2.0]}}
+                    "hessian_positive": True, "hessian_eigenvalues": [1.0, 2.0],
+                    # H_d - H_d(x*) = (x1 - 1)^2 + x2^2/2 at c = 1: the level 4 at x1 = 3
+                    "region": {"estimated": True, "level": 4.0, "limit_level": 4.5,
+                               "limited_by": "sampling box",
+                               "box": {"x1": [-1.0, 3.0], "x2": [-2.9, 2.9]},
+                               "boundary_point": {"x1": 3.0, "x2": 0.0}, "rays": 256,
+                               "samples": 1000, "radius": 10.0, "method": "rays"}}}
 
 # The same model with H = x1^2/2 - x2^2/2: Phi(x1) cannot shape x2, restricted Hessian -1.
 SELF_PCH_SADDLE_SPEC = SELF_PCH_SPEC.replace("selftest_pch", "selftest_pch_saddle") \
@@ -1855,6 +1933,16 @@ def controller_cases():
          controller__H_d_general="p1^2/2 + p2^2/2 + q1^2/2 + Phi(q2)")
     mech("mechanical M_d different from the design (M_d = M)",
          "JSON M_d does not match the spec's design", M_d=[["3", "0"], ["0", "1"]])
+    pch("PCH region boundary point not on the level", "H_d(boundary_point) - H_d(x*) = 1",
+        equilibrium__region__boundary_point={"x1": 2.0, "x2": 0.0})
+    pch("PCH region boundary point outside its box", "outside the box in x2",
+        equilibrium__region__boundary_point={"x1": 1.0, "x2": 2.8284271247461903},
+        equilibrium__region__box={"x1": [-1.0, 3.0], "x2": [-2.0, 2.0]})
+    pch("PCH region not monotone on the way", "H_d does not increase from x*",
+        H_d="x1^2/2 + x2^2/2 - c*x1 + (x1 - c)^2/2 - (x1 - c)^4/4",
+        controller__u=["2*c - x1 + (x1 - c)^3"],
+        controller__Phi="-c*xi1 + (xi1 - c)^2/2 - (xi1 - c)^4/4",
+        equilibrium__Phi="-c*xi1 + (xi1 - c)^2/2 - (xi1 - c)^4/4")
     mech("mechanical hessian_eigenvalues off", "hessian_eigenvalues [0.25, 1.0, 1.0, 1.0] differ",
          equilibrium__hessian_eigenvalues=[0.25, 1.0, 1.0, 1.0])
     return cases
