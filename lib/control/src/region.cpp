@@ -373,17 +373,19 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
   return r;
 }
 
-Region estimate_region(const model::Model& m, const Law& law, const Equilibrium& e,
-                       const std::optional<GiNaC::matrix>& M_d,
-                       const std::optional<GiNaC::matrix>& M_inverse, const Deadline& deadline) {
+Region estimate_region(const solution::Solution& s, const Law& law, const Equilibrium& e,
+                       const Deadline& deadline) {
+  const model::Model& m = s.pfaffian.matching.model;
   RegionProblem p;
   p.H_d = law.H_d;
   p.scanned = law.u;
   if (m.spec.kind == spec::Kind::pch) p.scanned.push_back(m.H);
-  if (M_inverse)
-    for (unsigned i = 0; i < M_inverse->rows(); ++i)
-      for (unsigned j = 0; j < M_inverse->cols(); ++j) p.scanned.push_back((*M_inverse)(i, j));
-  p.M_d = M_d;
+  if (m.spec.kind == spec::Kind::mechanical) {
+    p.M_d = s.kinetic && s.kinetic->M_d ? *s.kinetic->M_d : m.M_d;
+    const GiNaC::matrix Minv = m.M.inverse();
+    for (unsigned i = 0; i < Minv.rows(); ++i)
+      for (unsigned j = 0; j < Minv.cols(); ++j) p.scanned.push_back(Minv(i, j));
+  }
   p.coordinates = e.coordinates;
   p.point = e.point;
   p.parameters = m.parameter_values;

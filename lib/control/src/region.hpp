@@ -36,7 +36,7 @@
 
 #include "idapbc/control/control.hpp"
 #include "idapbc/core/deadline.hpp"
-#include "idapbc/model/model.hpp"
+#include "idapbc/solution/solution.hpp"
 
 namespace idapbc::control::detail {
 
@@ -64,9 +64,9 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline,
                        const RegionOptions& o = {});
 
 // The problem for a chosen law of the control stage: H_d and u of `law`, the plant's H (PCH)
-// or M^-1 (mechanical) scanned too, M_d when given.
-Region estimate_region(const model::Model& m, const Law& law, const Equilibrium& e,
-                       const std::optional<GiNaC::matrix>& M_d,
-                       const std::optional<GiNaC::matrix>& M_inverse, const Deadline& deadline);
+// or M^-1 (mechanical) scanned too, and M_d (the kinetic stage's, else the model's) for
+// mechanical specs; a time limit reached here leaves the region not estimated.
+Region estimate_region(const solution::Solution& s, const Law& law, const Equilibrium& e,
+                       const Deadline& deadline);
 
 }  // namespace idapbc::control::detail
