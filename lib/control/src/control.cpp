@@ -3,12 +3,12 @@
 
 #include "definite.hpp"
 #include "equilibrium.hpp"
-#include "region.hpp"
 
 #include <fmt/format.h>
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/matching/matching.hpp"
+#include "region.hpp"
 
 namespace idapbc::control {
 

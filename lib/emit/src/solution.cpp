@@ -24,22 +24,6 @@ std::string vars_of(const solution::Solved& s) {
   return v;
 }
 
-nlohmann::json matrix_json(const GiNaC::matrix& m) {
-  nlohmann::json a = nlohmann::json::array();
-  for (unsigned i = 0; i < m.rows(); ++i) {
-    nlohmann::json r = nlohmann::json::array();
-    for (unsigned c = 0; c < m.cols(); ++c) r.push_back(to_string(m(i, c)));
-    a.push_back(r);
-  }
-  return a;
-}
-
-nlohmann::json numbers(const std::vector<double>& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (double x : v) a.push_back(x);
-  return a;
-}
-
 // How the region of attraction was sampled (region.hpp), for people.
 std::string region_method(const control::Region& r) {
   return fmt::format("{} rays from x* in the box |x_i - x*_i| <= {:g} max(|x*_i|, 1), each to its first invalid "
@@ -83,6 +67,22 @@ std::string region_text(const control::Region& r, const std::vector<GiNaC::symbo
   return fmt::format("region of attraction (estimate): H_d <= H_d(x*) + {:.6g} (a margin below {:.6g}, where a "
                      "sampled ray met: {}); box {}; sampled {} rays from x* ({} evaluations)",
                      r.level, r.limit_level, what, box, r.rays, r.samples);
+}
+
+nlohmann::json matrix_json(const GiNaC::matrix& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (unsigned i = 0; i < m.rows(); ++i) {
+    nlohmann::json r = nlohmann::json::array();
+    for (unsigned c = 0; c < m.cols(); ++c) r.push_back(to_string(m(i, c)));
+    a.push_back(r);
+  }
+  return a;
+}
+
+nlohmann::json numbers(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(x);
+  return a;
 }
 
 nlohmann::json equilibrium_json(const control::Equilibrium& e) {

@@ -28,14 +28,6 @@
 
 namespace idapbc::control {
 
-// H_d and u for one choice of Phi.
-struct Law {
-  GiNaC::ex H_d;
-  std::vector<GiNaC::ex> u;           // one per input
-  bool closed_loop_verified = false;  // closed loop == target, identically
-  Evidence verified_by = Evidence::none;
-};
-
 // What stopped the region-of-attraction estimate along the ray that set its level (region.hpp).
 enum class RegionLimit {
   sampling_box,    // the ray reached the edge of the sampling box
@@ -65,6 +57,14 @@ struct Region {
   double radius = 0;              // the sampling box: |x_i - x*_i| <= radius max(|x*_i|, 1)
 };
 
+// H_d and u for one choice of Phi.
+struct Law {
+  GiNaC::ex H_d;
+  std::vector<GiNaC::ex> u;           // one per input
+  bool closed_loop_verified = false;  // closed loop == target, identically
+  Evidence verified_by = Evidence::none;
+};
+
 struct Equilibrium {
   bool given = false;                 // the spec has design.equilibrium
   bool assignable = false;            // a Phi was found (or given) with a strict minimum at x*
@@ -81,11 +81,11 @@ struct Equilibrium {
   Evidence grad_verified_by = Evidence::none;
   std::optional<bool> hessian_positive;  // proved at the parameter values (definite.hpp)
   bool hessian_exact = false;         // proved in rational arithmetic (else 60 digits, margin)
+  std::optional<Region> region;       // region of attraction (region.hpp), with a chosen law only
   std::vector<double> eigenvalues;    // of the Hessian of H_d at x*, ascending (for people)
   bool ill_conditioned = false;       // smallest/largest eigenvalue below kIllConditioned
   std::vector<std::vector<double>> restricted_hessian;  // on the kernel of d xi(x*)
   std::vector<double> restricted_eigenvalues;
-  std::optional<Region> region;       // with a chosen law only
 };
 
 // A minimum whose smallest/largest Hessian eigenvalue is below this is reported as ill
