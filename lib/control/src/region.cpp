@@ -297,6 +297,7 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
   const double inf = std::numeric_limits<double>::infinity();
   double best = inf;
   std::size_t best_ray = 0;
+  int which = -1;  // the validity function that set the limit, if one did
   std::vector<double> t_end(dirs.size(), 0.0);
   for (std::size_t k = 0; k < dirs.size(); ++k) {
     deadline.check();
@@ -325,8 +326,7 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
           if (bad.why == RegionLimit::not_increasing &&
               bad.grad_norm < 1e-3 * std::max(gmax, good.grad_norm))
             r.limited_by = RegionLimit::critical_point;
-          r.limit_expression.reset();
-          if (bad.which >= 0) r.limit_expression = checks[static_cast<std::size_t>(bad.which)].f;
+          which = bad.which;
         }
         break;
       }
@@ -341,7 +341,7 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
         best = s.H;
         best_ray = k;
         r.limited_by = RegionLimit::sampling_box;
-        r.limit_expression.reset();
+        which = -1;
         break;
       }
       t_prev = t;
@@ -350,6 +350,7 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
   }
 
   r.estimated = true;
+  if (which >= 0) r.limit_expression = checks[static_cast<std::size_t>(which)].f;
   r.limit_level = best;
   r.level = o.margin * best;
   // Where each ray crosses the level c: H_d increases on [0, t_end] and exceeds c at t_end.
