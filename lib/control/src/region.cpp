@@ -71,37 +71,83 @@ std::vector<unsigned> primes(std::size_t count) {
   return p;
 }
 
-// Unit directions: the axes, the diagonals (n <= 6), then Halton points of [-1, 1]^n.
-std::vector<std::vector<double>> directions(std::size_t n, std::size_t count) {
-  std::vector<std::vector<double>> d;
-  for (std::size_t i = 0; i < n; ++i)
-    for (double s : {1.0, -1.0}) {
-      std::vector<double> v(n, 0.0);
-      v[i] = s;
-      d.push_back(v);
-    }
+using Vector = std::vector<double>;
+using Matrix = std::vector<Vector>;  // rows
+
+Vector times(const Matrix& W, const Vector& u) {
+  Vector v(u.size(), 0.0);
+  for (std::size_t i = 0; i < u.size(); ++i)
+    for (std::size_t j = 0; j < u.size(); ++j) v[i] += W[i][j] * u[j];
+  return v;
+}
+
+Vector unit(Vector v) {
+  double norm = 0;
+  for (double x : v) norm += x * x;
+  norm = std::sqrt(norm);
+  for (double& x : v) x /= norm;
+  return v;
+}
+
+// The unit directions of the rays, in scaled coordinates: the axes, then, mapped by the
+// whitening W (so that they crowd into the directions where H_d is soft, the valleys that
+// lead to other minima), the whitened axes, the whitened diagonals (n <= 5) and Halton points of
+// [-1, 1]^n.
+Matrix directions(std::size_t n, std::size_t count, const Matrix& W) {
+  Matrix d;
+  auto both = [&](const Vector& v) {
+    Vector m(v);
+    for (double& x : m) x = -x;
+    d.push_back(unit(v));
+    d.push_back(unit(m));
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    Vector v(n, 0.0);
+    v[i] = 1;
+    both(v);
+  }
   if (n == 1) return d;
-  if (n <= 6)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vector v(n, 0.0);
+    v[i] = 1;
+    both(times(W, v));
+  }
+  if (n <= 5)
     for (std::size_t mask = 0; mask < (std::size_t{1} << n) && d.size() < count; ++mask) {
-      std::vector<double> v(n);
-      for (std::size_t i = 0; i < n; ++i)
-        v[i] = ((mask >> i) & 1 ? -1.0 : 1.0) / std::sqrt(static_cast<double>(n));
-      d.push_back(v);
+      Vector v(n);
+      for (std::size_t i = 0; i < n; ++i) v[i] = (mask >> i) & 1 ? -1.0 : 1.0;
+      d.push_back(unit(times(W, v)));
     }
   const auto base = primes(n);
   for (std::size_t k = 1; d.size() < count && k < 100 * count; ++k) {
-    std::vector<double> v(n);
+    Vector v(n);
     double norm = 0;
     for (std::size_t i = 0; i < n; ++i) {
       v[i] = 2 * radical_inverse(k, base[i]) - 1;
       norm += v[i] * v[i];
     }
-    norm = std::sqrt(norm);
-    if (norm < 0.1) continue;
-    for (double& x : v) x /= norm;
-    d.push_back(v);
+    if (std::sqrt(norm) < 0.1) continue;
+    d.push_back(unit(times(W, v)));
   }
   return d;
+}
+
+// Lower-triangular L with L L' = a (Cholesky), or nothing when a is not positive definite.
+std::optional<Matrix> cholesky(const Matrix& a) {
+  const std::size_t n = a.size();
+  Matrix L(n, Vector(n, 0.0));
+  for (std::size_t j = 0; j < n; ++j) {
+    double d = a[j][j];
+    for (std::size_t k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
+    if (!(d > 0)) return std::nullopt;
+    L[j][j] = std::sqrt(d);
+    for (std::size_t i = j + 1; i < n; ++i) {
+      double v = a[i][j];
+      for (std::size_t k = 0; k < j; ++k) v -= L[i][k] * L[j][k];
+      L[i][j] = v / L[j][j];
+    }
+  }
+  return L;
 }
 
 // One evaluation along a ray.
@@ -283,8 +329,6 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
 
   Region r;
   r.radius = o.radius;
-  const auto dirs = directions(n, o.rays);
-  r.rays = dirs.size();
   Ray ray(*compiled, x_star, scale, checks, md, H_star, r.samples);
   if (md > 0) {
     auto d = ray.pivots(&out[1 + n + checks.size()]);
@@ -292,17 +336,52 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
     ray.set_md_floor(std::move(d));
   }
 
-  // Each ray walked out to its first bad point, or until H_d exceeds the smallest level found
-  // so far (that ray cannot lower it, and H_d increases up to there).
+  // The whitening W = L^-T of the Hessian of H_d at x* in scaled coordinates (central
+  // differences of the gradient), floored at 1e-4 of its trace so that no direction takes all
+  // the rays; the identity if that fails. Lt = L' maps a direction back (W^-1).
+  Matrix W(n, Vector(n, 0.0)), Lt(n, Vector(n, 0.0));
+  for (std::size_t i = 0; i < n; ++i) W[i][i] = Lt[i][i] = 1;
+  {
+    Matrix hess(n, Vector(n, 0.0));
+    const double h = 1e-4;
+    double trace = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      Vector a = x_star, b = x_star, ga(out.size()), gb(out.size());
+      a[j] += h * scale[j];
+      b[j] -= h * scale[j];
+      (*compiled)(a.data(), ga.data());
+      (*compiled)(b.data(), gb.data());
+      for (std::size_t i = 0; i < n; ++i) hess[i][j] = (ga[1 + i] - gb[1 + i]) * scale[i] / (2 * h);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < i; ++j) hess[i][j] = hess[j][i] = (hess[i][j] + hess[j][i]) / 2;
+      trace += hess[i][i];
+    }
+    for (std::size_t i = 0; i < n; ++i) hess[i][i] += 1e-4 * trace;
+    if (auto L = std::isfinite(trace) && trace > 0 ? cholesky(hess) : std::nullopt) {
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j) Lt[i][j] = (*L)[j][i];
+      // W = L^-T: column k solves L' w = e_k (back substitution).
+      for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t i = n; i-- > 0;) {
+          double v = i == k ? 1.0 : 0.0;
+          for (std::size_t j = i + 1; j < n; ++j) v -= Lt[i][j] * W[j][k];
+          W[i][k] = v / Lt[i][i];
+        }
+    }
+  }
+
+  // A ray walked out to its first bad point, or until H_d exceeds the smallest level found so
+  // far (that ray cannot lower it, and H_d increases up to there).
   const double inf = std::numeric_limits<double>::infinity();
   double best = inf;
-  std::size_t best_ray = 0;
+  Vector best_dir;
   int which = -1;  // the validity function that set the limit, if one did
-  std::vector<double> t_end(dirs.size(), 0.0);
-  for (std::size_t k = 0; k < dirs.size(); ++k) {
+  Matrix dirs;
+  std::vector<double> t_end;
+  auto walk = [&](const Vector& d) {
     deadline.check();
-    const auto& d = dirs[k];
-    double t_prev = 0, gmax = 0;
+    double t_prev = 0, gmax = 0, end = 0;
     Sample prev;  // x* itself
     for (double t = o.first_step;; t = std::min(t * o.growth, o.radius)) {
       Sample s = ray.at(d, t);
@@ -317,10 +396,10 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
           else
             hi = mid, bad = m;
         }
-        t_end[k] = lo;
+        end = lo;
         if (lower(good.H, best)) {
           best = good.H;
-          best_ray = k;
+          best_dir = d;
           r.limited_by = bad.why;
           // dH_d/dt changes sign where the gradient (nearly) vanishes: another critical point.
           if (bad.why == RegionLimit::not_increasing &&
@@ -332,14 +411,14 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
       }
       gmax = std::max(gmax, s.grad_norm);
       if (s.H >= best) {
-        t_end[k] = t;
+        end = t;
         break;
       }
       if (t >= o.radius) {
-        t_end[k] = t;
+        end = t;
         if (!lower(s.H, best)) break;
         best = s.H;
-        best_ray = k;
+        best_dir = d;
         r.limited_by = RegionLimit::sampling_box;
         which = -1;
         break;
@@ -347,7 +426,39 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
       t_prev = t;
       prev = s;
     }
+    dirs.push_back(d);
+    t_end.push_back(end);
+  };
+  for (const auto& d : directions(n, o.rays, W)) walk(d);
+
+  // Refinement: a compass search over the directions around the one that set the limit (in
+  // whitened coordinates, steps 0.25 down to 0.01), a limit between the rays approached.
+  if (n > 1 && !best_dir.empty()) {
+    Vector u = unit(times(Lt, best_dir));
+    std::size_t budget = o.refinements;
+    for (double step = 0.25; step >= 0.01 && budget > 0; step /= 2) {
+      bool moved = true;
+      while (moved && budget > 0) {
+        moved = false;
+        for (std::size_t i = 0; i < n && !moved && budget > 0; ++i)
+          for (double sign : {1.0, -1.0}) {
+            if (budget == 0) break;
+            Vector v = u;
+            v[i] += sign * step;
+            v = unit(v);
+            const double before = best;
+            --budget;
+            walk(unit(times(W, v)));
+            if (best < before) {
+              u = v;
+              moved = true;
+              break;
+            }
+          }
+      }
+    }
   }
+  r.rays = dirs.size();
 
   r.estimated = true;
   if (which >= 0) r.limit_expression = checks[static_cast<std::size_t>(which)].f;
@@ -369,7 +480,7 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
       r.lo[i] = std::min(r.lo[i], y[i]);
       r.hi[i] = std::max(r.hi[i], y[i]);
     }
-    if (k == best_ray) r.boundary_point = y;
+    if (dirs[k] == best_dir) r.boundary_point = y;
   }
   return r;
 }

@@ -6,27 +6,33 @@
 // states) and holds no other critical point of H_d. In Omega_c, H_d is a Lyapunov function of
 // the closed loop, so trajectories starting there stay there (LaSalle).
 //
-// Sampled, not proved. Rays x(t) = x* + t S d from x*, S = diag(max(|x*_i|, 1)); directions d:
-// the 2n axes, the 2^n diagonals for n <= 6, then Halton points of [-1, 1]^n normalised, 256 in
-// all (n = 1: 2). Along each, t on a geometric grid (ratio 1.12) from 1e-3 to the sampling
-// radius 10, to the first bad point: a validity function with another sign than at x* or below
-// 1% of its size there (so that u stays bounded, and the pole of a logarithm, where H_d grows
-// only like log^2, is kept at a distance), M_d with a Cholesky pivot below 1% of its value at
-// x*, a non-finite value, or dH_d/dt <= 0. That last rule makes the answer conservative: where H_d
-// increases strictly along every ray up to a level, the part of the sublevel set reached along the
-// rays is star-shaped, holds no critical point, and its boundary lies on the level set, so it is
-// the component. The first bad point is found by bisection between grid points, and the ray's level
-// is H_d there minus H_d(x*); reaching the radius counts as a limit ("sampling box"); a ray is left
-// as soon as H_d exceeds the smallest level found so far (it cannot lower it). c is 0.9 times the
-// smallest level over the rays: a margin for the directions between them. Between grid points
-// nothing is checked, so a limit narrower than a grid step can be missed; a denominator that only
-// touches zero (a double root) is seen only through H_d.
+// Sampled, not proved. Rays x(t) = x* + t S v from x*, S = diag(max(|x*_i|, 1)). The directions
+// v: the 2n axes; then, mapped by the whitening W = L^-T of the Hessian of H_d at x* (scaled,
+// floored at 1e-4 of its trace), so that they crowd into the soft directions (the valleys that
+// lead to other minima), the whitened axes, diagonals (n <= 5) and Halton points of [-1, 1]^n:
+// 192 in all (n = 1: 2). Then a compass search (steps 0.25 down to 0.01 in whitened coordinates,
+// at most 48 rays) around the ray that set the limit, which approaches a saddle between rays.
+//
+// Along each ray, t on a geometric grid (ratio 1.12) from 1e-3 to the sampling radius 10, to the
+// first bad point: a validity function with another sign than at x* or below 1% of its size
+// there (so that u stays bounded, and the pole of a logarithm, where H_d grows only like log^2,
+// is kept at a distance), M_d with a Cholesky pivot below 1% of its value at x*, a non-finite
+// value, or dH_d/dt <= 0. That last rule makes the answer conservative: where H_d increases
+// strictly along every ray up to a level, the part of the sublevel set reached along the rays is
+// star-shaped, holds no critical point, and its boundary lies on the level set, so it is the
+// component (a curved valley stops it early). The first bad point is found by bisection between
+// grid points, and the ray's level is H_d there minus H_d(x*); reaching the radius counts as a
+// limit ("sampling box"); a ray is left as soon as H_d exceeds the smallest level found so far
+// (it cannot lower it). c is 0.9 times the smallest level over the rays: a margin for the
+// directions between them. Between grid points nothing is checked, so a limit narrower than a
+// grid step can be missed; a denominator that only touches zero (a double root) is seen only
+// through H_d.
 //
 // The box is the extent of the points where each ray crosses the level c (by bisection, H_d
 // being increasing there); the boundary point is that crossing on the ray that set the limit.
-// The work is bounded by the number of evaluations (at most 256 rays x (82 grid points + 24
+// The work is bounded by the number of evaluations (at most 240 rays x (82 grid points + 24
 // bisection steps + 20 for the box)), never by time, so the answer is the same in every run:
-// about 5-20 ms on the shipped specs.
+// about 20 000 evaluations, 5-25 ms, on the shipped specs.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -51,8 +57,9 @@ struct RegionProblem {
 };
 
 struct RegionOptions {
-  std::size_t rays = 256;
-  double radius = 10;  // in units of max(|x*_i|, 1)
+  std::size_t rays = 192;
+  std::size_t refinements = 48;  // rays of the compass search around the limiting one
+  double radius = 10;            // in units of max(|x*_i|, 1)
   double first_step = 1e-3;
   double growth = 1.12;  // of the geometric grid along a ray
   double margin = 0.9;   // c = margin * the smallest level found

@@ -59,7 +59,7 @@ TEST(Region, SaddleInTwoDimensions) {
   ASSERT_TRUE(r.estimated) << r.reason;
   EXPECT_NEAR(r.limit_level, 0.25, 1e-9);
   EXPECT_EQ(r.limited_by, RegionLimit::critical_point);
-  EXPECT_EQ(r.rays, 256u);
+  EXPECT_GT(r.rays, 192u);  // and the refinement around the limiting ray
   // y is not limited by the saddles: the component reaches y^2/2 = c.
   EXPECT_NEAR(r.hi[1], std::sqrt(2 * r.level), 1e-4);
 }
@@ -164,6 +164,24 @@ TEST(Region, ASaddleBetweenTheRaysIsCoveredByTheMargin) {
   EXPECT_LT(r.level, 1.0 / 6);
   EXPECT_TRUE(r.limited_by == RegionLimit::not_increasing ||
               r.limited_by == RegionLimit::critical_point);
+}
+
+TEST(Region, NarrowValleyToTheNextMinimumIsFound) {
+  // 50 (x - y)^2 + (1 - cos(x + y))/20: a valley along x = y, stiff across it (condition number
+  // 2000), leading over the saddle at x + y = pi (level 1/10) to the next minimum. Rays spread
+  // evenly missed it (the inertia wheel of iwp_tune: the sampling box instead of the saddle);
+  // the whitened directions and the refinement must find it.
+  GiNaC::symbol x("x"), y("y");
+  RegionProblem p;
+  p.H_d = 50 * GiNaC::pow(x - y, 2) + (1 - GiNaC::cos(x + y)) / 20;
+  p.coordinates = {x, y};
+  p.point = {{x, 0}, {y, 0}};
+  auto r = estimate_region(p, Deadline());
+  ASSERT_TRUE(r.estimated) << r.reason;
+  EXPECT_GE(r.limit_level, 0.1 - 1e-9);
+  EXPECT_LT(r.limit_level, 0.105);
+  EXPECT_LT(r.level, 0.1);
+  EXPECT_NE(r.limited_by, RegionLimit::sampling_box);
 }
 
 TEST(Region, SameAnswerEveryRun) {
