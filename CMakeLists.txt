@@ -100,7 +100,7 @@ idapbc_stage(solution SOURCES lib/solution/src/solution.cpp lib/solution/src/mec
              DEPS idapbc::integrals)
 idapbc_stage(control SOURCES lib/control/src/control.cpp lib/control/src/equilibrium.cpp
              lib/control/src/definite.cpp lib/control/src/dense.cpp lib/control/src/landscape.cpp
-             lib/control/src/tune.cpp lib/control/src/conditions.cpp
+             lib/control/src/tune.cpp lib/control/src/conditions.cpp lib/control/src/region.cpp
              DEPS idapbc::solution)
 idapbc_stage(simulate SOURCES lib/simulate/src/simulate.cpp lib/simulate/src/figure.cpp
              DEPS idapbc::control Boost::headers)

@@ -1,5 +1,8 @@
-// The words for Status, Evidence and Stage (see names.hpp).
+// The words for Status, Evidence, Stage, RegionLimit and simulate::Start (see names.hpp).
 #include "idapbc/emit/names.hpp"
+
+#include "idapbc/control/control.hpp"
+#include "idapbc/simulate/simulate.hpp"
 
 namespace idapbc::emit {
 
@@ -31,6 +34,31 @@ std::string_view name(Stage s) {
     case Stage::solve: return "solution";
     case Stage::controller: return "controller";
     case Stage::simulate: return "simulation";
+  }
+  return "unknown";
+}
+
+std::string_view name(control::RegionLimit l) {
+  using control::RegionLimit;
+  switch (l) {
+    case RegionLimit::sampling_box: return "sampling box";
+    case RegionLimit::critical_point: return "another critical point";
+    case RegionLimit::not_increasing: return "H_d not increasing along a ray";
+    case RegionLimit::M_d: return "M_d nearly singular";
+    case RegionLimit::denominator: return "denominator near zero";
+    case RegionLimit::logarithm: return "logarithm argument near zero";
+    case RegionLimit::root: return "root argument near zero";
+    case RegionLimit::assume: return "assume";
+    case RegionLimit::non_finite: return "H_d not finite";
+  }
+  return "unknown";
+}
+
+std::string_view name(simulate::Start s) {
+  switch (s) {
+    case simulate::Start::perturbation: return "perturbation";
+    case simulate::Start::given: return "x0";
+    case simulate::Start::region_boundary: return "region_boundary";
   }
   return "unknown";
 }

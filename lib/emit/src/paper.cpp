@@ -188,6 +188,10 @@ void controller_part(std::ostringstream& os, Paper& p, const solution::Solution&
     os << "$x^*$ is a strict minimum of $H_d$: the gradient vanishes there, and the Hessian is positive definite (proved "
        << (e.hessian_exact ? "exactly" : "to 60 digits") << "; eigenvalues " << numbers_text(e.eigenvalues) << ")"
        << (e.ill_conditioned ? ", ill conditioned" : "") << ".\n";
+    if (e.region && e.region->estimated)
+      os << fmt::format("Region of attraction (a sampled estimate over {} rays): the component of "
+                        "$H_d \\le H_d(x^*) + c$ around $x^*$ with $c = {:.4g}$ (limited by {}).\n",
+                        e.region->rays, e.region->level, escape(std::string(name(e.region->limited_by))));
   } else {
     os << "$x^*$ is not assigned: " << escape(e.reason) << ".\n";
     if (!e.conditions.empty()) {

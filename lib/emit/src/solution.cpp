@@ -26,6 +26,51 @@ std::string vars_of(const solution::Solved& s) {
   return v;
 }
 
+// How the region of attraction was sampled (region.hpp), for people.
+std::string region_method(const control::Region& r) {
+  return fmt::format("{} rays from x* in the box |x_i - x*_i| <= {:g} max(|x*_i|, 1), each to its first invalid "
+                     "point or to where H_d stops increasing; c = {:.6g} x the smallest level met",
+                     r.rays, r.radius, r.limit_level > 0 ? r.level / r.limit_level : 0.0);
+}
+
+nlohmann::json region_json(const control::Region& r, const std::vector<GiNaC::symbol>& x) {
+  nlohmann::json j;
+  j["estimated"] = r.estimated;
+  if (!r.estimated) {
+    j["reason"] = r.reason;
+    return j;
+  }
+  j["level"] = r.level;
+  j["limit_level"] = r.limit_level;
+  j["limited_by"] = name(r.limited_by);
+  if (r.limit_expression) j["limit_expression"] = to_string(*r.limit_expression);
+  nlohmann::json box = nlohmann::json::object(), at = nlohmann::json::object();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    box[x[i].get_name()] = nlohmann::json::array({r.lo[i], r.hi[i]});
+    at[x[i].get_name()] = r.boundary_point[i];
+  }
+  j["box"] = box;
+  j["boundary_point"] = at;
+  j["rays"] = r.rays;
+  j["samples"] = r.samples;
+  j["radius"] = r.radius;
+  j["method"] = region_method(r);
+  return j;
+}
+
+// One line: the level, what limited it, the box.
+std::string region_text(const control::Region& r, const std::vector<GiNaC::symbol>& x) {
+  if (!r.estimated) return "region of attraction: not estimated (" + r.reason + ")";
+  std::string box;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    box += fmt::format("{}{} in [{:.6g}, {:.6g}]", i ? ", " : "", x[i].get_name(), r.lo[i], r.hi[i]);
+  std::string what(name(r.limited_by));
+  if (r.limit_expression) what += " (" + to_string(*r.limit_expression) + ")";
+  return fmt::format("region of attraction (estimate): H_d <= H_d(x*) + {:.6g} (a margin below {:.6g}, where a "
+                     "sampled ray met: {}); box {}; sampled {} rays from x* ({} evaluations)",
+                     r.level, r.limit_level, what, box, r.rays, r.samples);
+}
+
 nlohmann::json matrix_json(const GiNaC::matrix& m) {
   nlohmann::json a = nlohmann::json::array();
   for (unsigned i = 0; i < m.rows(); ++i) {
@@ -110,6 +155,7 @@ nlohmann::json equilibrium_json(const control::Equilibrium& e) {
     j["restricted_hessian"] = r;
     j["restricted_eigenvalues"] = numbers(e.restricted_eigenvalues);
   }
+  if (e.region) j["region"] = region_json(*e.region, e.coordinates);
   return j;
 }
 
@@ -245,6 +291,7 @@ nlohmann::json simulation_json(const simulate::Simulation& s) {
   if (!s.reason.empty()) j["reason"] = s.reason;
   j["t_end"] = s.t_end;
   j["t_reached"] = s.t_reached;
+  j["start"] = name(s.start);
   j["x0"] = numbers(s.x0);
   j["x_star"] = numbers(s.x_star);
   j["initial_distance"] = s.initial_distance;
@@ -267,6 +314,11 @@ std::string simulation_text(const simulate::Simulation& s) {
     for (double x : v) r += (r.empty() ? "" : ", ") + fmt::format("{:.6g}", x);
     return "[" + r + "]";
   };
+  os << "  start: "
+     << (s.start == simulate::Start::region_boundary ? "on the boundary of the region-of-attraction estimate"
+         : s.start == simulate::Start::given         ? "x0 as given"
+                                                     : "x* perturbed")
+     << "\n";
   os << "  x0 = " << vec(s.x0) << ", x* = " << vec(s.x_star) << "\n";
   os << fmt::format("  distance to x*: {:.6g} -> {:.6g}  ({})\n", s.initial_distance, s.final_distance,
                     s.converged ? "converged" : "not converged");
@@ -344,6 +396,7 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
            << (e.ill_conditioned ? "; ill conditioned" : "") << ")";
       os << "\n";
     }
+    if (e.region) os << "  " << region_text(*e.region, e.coordinates) << "\n";
   }
   if (limit != Stage::none)
     os << "time limit reached in the " << name(limit) << " stage; what was found before it is shown\n";

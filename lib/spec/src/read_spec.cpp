@@ -714,7 +714,7 @@ void check_json(const SourceText& src) {
     std::string what = e.what();
     if (auto at = what.find(": syntax error "); at != std::string::npos) what = what.substr(at + 2);
     else if (auto colon = what.rfind("] "); colon != std::string::npos) what = what.substr(colon + 2);
-    throw errors::json_syntax({src.file, line, col, ""}, what);
+    throw errors::json_syntax({src.file, static_cast<int>(line), static_cast<int>(col), ""}, what);
   }
 }
 
@@ -741,7 +741,7 @@ Spec read_spec(const SourceText& src) {
       const std::size_t indent = l.find_first_not_of(" \t");
       const std::size_t tab = l.find('\t');
       if (tab != std::string::npos && (indent == std::string::npos || tab < indent))
-        throw errors::yaml_tab({src.file, line, tab + 1, ""});
+        throw errors::yaml_tab({src.file, static_cast<int>(line), static_cast<int>(tab + 1), ""});
       ++line;
       start = i + 1;
     }
