@@ -692,7 +692,8 @@ bool is_json(const std::string& file) {
 // YAML) for the positions of every node.
 void check_json(const SourceText& src) {
   try {
-    (void)nlohmann::json::parse(src.text);
+    const auto parsed = nlohmann::json::parse(src.text);
+    (void)parsed;
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is one past the last character read: the end of the offending token; the error is
     // located at its start (the opening quote of a string, the first character of a literal).
