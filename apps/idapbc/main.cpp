@@ -188,13 +188,18 @@ int run_solve(const Options& o) {
   return result.complete(o.emit == "controller") ? code(ExitCode::ok) : code(ExitCode::not_solved);
 }
 
+// The pipeline up to the controller, the spec's warnings printed (simulate, report).
+idapbc::pipeline::Solved solve_with_controller(const Options& o, const idapbc::Deadline& deadline) {
+  auto result = idapbc::pipeline::run_solve(idapbc::spec::read_source(o.spec), deadline, true);
+  for (const auto& w : result.solution.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
+  return result;
+}
+
 int run_simulate(const Options& o) {
   Watchdog watchdog(o.timeout, o);
-  const auto source = idapbc::spec::read_source(o.spec);
   idapbc::Deadline deadline(o.timeout);
-  const auto result = idapbc::pipeline::run_solve(source, deadline, true);
+  const auto result = solve_with_controller(o, deadline);
   const auto& sol = result.solution;
-  for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
   if (result.limit != idapbc::Stage::none) {
     std::cerr << errors::time_limit_before_simulation({o.spec, 0, 0, ""}, o.timeout,
                                                       idapbc::emit::name(result.limit))
@@ -265,11 +270,9 @@ std::string shell_quoted(const std::string& s) {
 
 int run_report(const Options& o) {
   Watchdog watchdog(o.timeout, o);
-  const auto source = idapbc::spec::read_source(o.spec);
   idapbc::Deadline deadline(o.timeout);
-  const auto result = idapbc::pipeline::run_solve(source, deadline, true);
+  const auto result = solve_with_controller(o, deadline);
   const auto& sol = result.solution;
-  for (const auto& w : sol.pfaffian.matching.model.diagnostics.warnings) std::cerr << w.format() << "\n";
   std::optional<idapbc::simulate::Simulation> sim;
   const auto& c = result.controller;
   if (result.limit == idapbc::Stage::none && c && c->chosen) {

@@ -163,6 +163,8 @@ class Cli(unittest.TestCase):
                 p = run("solve", spec, "--format", "latex", "--standalone", "-o", tex)
                 self.assertIn(p.returncode, (0, 1), p.stderr)
                 text = open(tex).read()
+                if json.loads(run("solve", spec, "--format", "json").stdout).get("H_d"):
+                    self.assertIn("H_{d}", text, spec)
                 self.assertNotIn("\\partial_{0}", text, spec)
                 self.assertNotIn("D[", text, spec)
                 c = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "out.tex"],
@@ -204,20 +206,6 @@ class Cli(unittest.TestCase):
         p = run("pdes", "-", "--format", "latex", stdin=spec.replace("latex: {x1:", "latex: {x9:"))
         self.assertEqual(p.returncode, 2)
         self.assertIn("error[unknown_symbol]", p.stderr)
-
-    @unittest.skipUnless(shutil.which("pdflatex"), "pdflatex not installed")
-    def test_solve_latex_standalone_compiles(self):
-        for spec in shipped():
-            with tempfile.TemporaryDirectory() as d:
-                tex = os.path.join(d, "out.tex")
-                p = run("solve", spec, "--format", "latex", "--standalone", "-o", tex)
-                self.assertIn(p.returncode, (0, 1), p.stderr)
-                text = open(tex).read()
-                if json.loads(run("solve", spec, "--format", "json").stdout).get("H_d"):
-                    self.assertIn("H_{d}", text, spec)
-                c = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error",
-                                    "out.tex"], cwd=d, capture_output=True, text=True, timeout=120)
-                self.assertEqual(c.returncode, 0, (spec, c.stdout[-2000:]))
 
     def test_batch_checks_expectations_and_writes_junit(self):
         import xml.etree.ElementTree as ET
@@ -342,10 +330,26 @@ class Cli(unittest.TestCase):
                 p = run("report", os.path.join(SPECS, "pendubot.yaml"), "-o", os.path.join(d, "p.tex"))
                 self.assertEqual(p.returncode, 1, p.stderr)  # not assignable: no simulation, still a report
                 self.assertIn("wrote " + os.path.join(d, "p.pdf"), p.stdout)
-                log = open(os.path.join(d, "p.log"), errors="replace").read()
-                worst = max([float(x) for x in re.findall(r"Overfull \\hbox \(([0-9.]+)pt too wide", log)] or [0])
-                self.assertLessEqual(worst, 20)
                 self.assertNotIn("\\begin{picture}", open(os.path.join(d, "p.tex")).read())
+                # Every shipped spec's report compiles with no line (or page) overfull by more than 20 pt.
+                for spec in shipped():
+                    tex = os.path.join(d, os.path.basename(spec) + ".tex")
+                    p = run("report", spec, "-o", tex)
+                    self.assertIn(p.returncode, (0, 1), (spec, p.stderr))
+                    self.assertIn("wrote " + tex[:-4] + ".pdf", p.stdout, spec)
+                    log = open(tex[:-4] + ".log", errors="replace").read()
+                    worst = max([float(x) for x in re.findall(r"Overfull \\[hv]box \(([0-9.]+)pt too", log)] or [0])
+                    self.assertLessEqual(worst, 20, spec)
+
+    def test_no_ginac_notation_in_any_output(self):
+        # Issue 15: derivatives print as diff(f, i)(args) (text, JSON, code) or f', D_i f (LaTeX).
+        for spec in shipped():
+            for fmt in ("text", "json", "latex"):
+                out = run("solve", spec, "--format", fmt).stdout
+                self.assertNotIn("D[", out, (spec, fmt))
+                self.assertNotIn("\\partial_{0}", out, (spec, fmt))
+        out = run("solve", os.path.join(SPECS, "maglev.yaml")).stdout
+        self.assertIn("diff(Phi, 1)(", out)
 
     def test_simulate_bad_x0_is_a_usage_error(self):
         with tempfile.TemporaryDirectory() as d:
