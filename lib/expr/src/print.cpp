@@ -327,8 +327,13 @@ class Printer {
       for (const auto& f : fs) parts.push_back(factor(f));
       std::sort(parts.begin(), parts.end(), natural_less);
       if (c != 1 || parts.empty()) parts.insert(parts.begin(), integer(c));
+      // LaTeX: a thin space next to a multi-letter name (\mathit{xdp}\mathit{xd} would run together).
+      auto multi = [](const std::string& t) { return t.rfind("\\mathit{", 0) == 0; };
       std::string s;
-      for (const auto& p : parts) s += (s.empty() ? "" : (latex_ ? " " : "*")) + p;
+      for (std::size_t i = 0; i < parts.size(); ++i) {
+        if (i > 0) s += !latex_ ? "*" : (multi(parts[i]) || multi(parts[i - 1])) ? "\\, " : " ";
+        s += parts[i];
+      }
       return std::make_pair(s, parts.size());
     };
     if (coeff.is_real() && coeff.is_negative()) coeff = -coeff;  // the sign is printed by str()

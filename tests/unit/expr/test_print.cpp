@@ -74,3 +74,16 @@ TEST_F(Print, SignedFactorsRoundTrip) {
     }
   }
 }
+
+// Issue 15: multi-letter names in a product do not run together in LaTeX; one-letter ones do
+// not get a space they do not need.
+TEST(PrintLatex, MultiLetterNamesAreSeparated) {
+  expr::SymbolTable t;
+  SourceLocation w{"t", 1, 1, ""};
+  for (const char* n : {"xdp", "xd", "a", "b"}) t.declare_symbol(n, expr::NameKind::state, w);
+  auto p = [&](const std::string& s) { return expr::parse(s, t, {"t", 1, 1, ""}); };
+  EXPECT_EQ(expr::print(p("xdp*xd"), expr::Style::latex), "\\mathit{xdp}\\, \\mathit{xd}");
+  EXPECT_EQ(expr::print(p("a*b"), expr::Style::latex), "a b");
+  EXPECT_EQ(expr::print(p("a*xd"), expr::Style::latex), "\\mathit{xd}\\, a");
+  EXPECT_EQ(expr::print(p("xdp*xd")), "xd*xdp");
+}
