@@ -245,9 +245,10 @@ void explain(Equilibrium& eq, const Setup& u, const std::vector<GiNaC::symbol>& 
   if (eq.assignable || !eq.given || eq.user_Phi) return;
   auto a = detail::analyse(u.shaping, u.Md(), design_constants(u, also), u.m.spec.positive, deadline);
   eq.conditions = std::move(a.conditions);
-  if (!a.proof.empty() && eq.reason.find("proved") == std::string::npos) {
+  if (!a.proof.empty()) {
     eq.proved = true;
-    eq.reason += "; proved: " + a.proof;
+    eq.proof = std::move(a.proof);
+    eq.reason += "; proved: " + eq.proof;
   }
 }
 
@@ -439,8 +440,7 @@ std::optional<Controller> design(const solution::Solution& s, const Deadline& de
         c->solution->kinetic->choice = fmt::format(
             "{} = {}: chosen by the design search with the largest margin ({:.4g}) for which x* is a strict minimum of H_d",
             C->get_name(), expr::print(chosen.back().second), best.margin);
-      if (!c->chosen && c->equilibrium.reason.find("certif") == std::string::npos)
-        c->equilibrium.reason = "the design search's choice did not certify: " + c->equilibrium.reason;
+      if (!c->chosen) c->equilibrium.reason = "the design search's choice did not certify: " + c->equilibrium.reason;
       return c;
     }
   }
@@ -448,12 +448,13 @@ std::optional<Controller> design(const solution::Solution& s, const Deadline& de
   auto c = at(written);
   if (!c || c->chosen) return c;  // certified at the written values after all
   Equilibrium& eq = c->equilibrium;
-  const std::size_t cut = eq.reason.find("; proved: ");
-  const std::string why = cut == std::string::npos ? eq.reason : eq.reason.substr(0, cut);
+  // The reason at the written values, without the proof explain() appended to it.
+  const std::string why = eq.proof.empty() ? eq.reason : eq.reason.substr(0, eq.reason.size() - eq.proof.size() - 10);
   // A proof in the design's constants (explain, in build) holds for the searched ones too;
   // else one in the searched constants alone, M_d's family constant symbolic.
-  std::string proof = cut == std::string::npos ? "" : eq.reason.substr(cut + 10);
+  std::string proof = eq.proof;
   if (proof.empty()) proof = detail::analyse(ready->shaping, ready->Md(), free, m.spec.positive, deadline).proof;
+  eq.proof = proof;
   if (!proof.empty()) {
     eq.proved = true;
     eq.reason = fmt::format("no value of {} makes x* a strict minimum of H_d, proved: {}", searched, proof);

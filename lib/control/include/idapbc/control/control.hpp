@@ -102,6 +102,7 @@ struct Equilibrium {
   bool kappa_given = false;           // design.kappa
   std::vector<Condition> conditions;  // when not assignable: what the constants must satisfy
   bool proved = false;                // not assignable for every value of the design constants
+  std::string proof;                  // that proof, for people (also at the end of `reason`)
 };
 
 // The constants chosen by the design search (design.tune and M_d's family constant).
