@@ -96,7 +96,7 @@ idapbc_stage(integrals SOURCES lib/integrals/src/quadrature.cpp lib/integrals/sr
              lib/integrals/src/darboux.cpp lib/integrals/src/linear.cpp
              DEPS idapbc::pfaffian)
 idapbc_stage(solution SOURCES lib/solution/src/solution.cpp lib/solution/src/mechanical.cpp
-             lib/solution/src/instantiate.cpp
+             lib/solution/src/instantiate.cpp lib/solution/src/ke_system.cpp
              DEPS idapbc::integrals)
 idapbc_stage(control SOURCES lib/control/src/control.cpp lib/control/src/equilibrium.cpp
              lib/control/src/definite.cpp lib/control/src/dense.cpp lib/control/src/landscape.cpp

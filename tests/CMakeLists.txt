@@ -37,6 +37,18 @@ foreach(spec IN LISTS shipped_specs pde_specs unseen_specs probe_specs)
   add_test(NAME solve.${stem}
            COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_solution.py --idapbc ${BIN} ${spec})
 endforeach()
+# Issue 14: the kinetic-energy matching re-derived by SymPy for every returned M_d and J_2
+# (mechanical specs), and its checker shown to reject mutants.
+foreach(spec IN LISTS shipped_specs unseen_specs)
+  file(STRINGS ${spec} is_mech REGEX "^mechanical:")
+  if(is_mech)
+    get_filename_component(stem ${spec} NAME_WE)
+    add_test(NAME kinetic.${stem}
+             COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_kinetic.py --idapbc ${BIN} ${spec})
+  endif()
+endforeach()
+add_test(NAME kinetic.checker_can_fail
+         COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_kinetic.py --self-test --idapbc ${BIN})
 add_test(NAME solve.checker_can_fail
          COMMAND ${IDAPBC_PYTHON} ${SRC}/tests/golden/check_solution.py --self-test --idapbc ${BIN})
 

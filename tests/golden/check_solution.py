@@ -856,15 +856,25 @@ class ControllerCheck:
         self.P = spec.parser
         self.phi = sp.Function("Phi")
         self._grads = {}
+        self.fixed = set()  # symbols always at their values, never drawn at random
         self.use_design_choice()
 
     def use_design_choice(self):
         """design.tune: the tool's chosen values replace the written ones (every later output
         uses them); each must be a tuned parameter inside its box."""
+        # The kinetic stage's constants at the values it reports (the design choice, below, may
+        # replace them).
+        for c in (self.result.get("kinetic") or {}).get("constants", []):
+            if "value" in c:
+                sym = self.P.symbol(str(c["name"]))
+                self.cs.values[sym] = sp.Rational(sp.nsimplify(self.P.parse(c["value"], "kinetic.constants"), rational=True))
+                self.fixed.add(sym)
         choice = self.result.get("design_choice")
         if not choice:
             return
         tune = (self.cs.design.get("tune") or {}) if isinstance(self.cs.design, dict) else {}
+        # The kinetic stage's constants (integration constants, free functions taken constant).
+        kinetic_constants = {c["name"] for c in (self.result.get("kinetic") or {}).get("constants", [])}
         for name, text in choice.get("exact", {}).items():
             value = sp.Rational(sp.nsimplify(text, rational=True))
             sym = self.P.symbol(str(name))
@@ -872,10 +882,13 @@ class ControllerCheck:
                 lo, hi = (sp.nsimplify(str(b), rational=True) for b in tune[name])
                 if not (lo <= value <= hi):
                     raise Fail(f"design_choice: {name} = {text} is outside its box [{lo}, {hi}]")
-            elif sym not in self.cs.values and name != "C" and not name.startswith("C_"):
+            elif (sym not in self.cs.values and name != "C" and not name.startswith("C_")
+                  and name not in kinetic_constants):
                 raise Fail(f"design_choice: {name} is neither tuned nor M_d's family constant")
-            if sym in self.cs.values or name in tune:
+            if sym in self.cs.values or name in tune or name in kinetic_constants:
                 self.cs.values[sym] = value
+            if name in kinetic_constants:  # a square root's argument may need its sign
+                self.fixed.add(sym)
 
     # -- helpers
     def parse(self, text, where, extra=None):
@@ -890,7 +903,7 @@ class ControllerCheck:
     def draw(self, syms, random_params=True):
         pt = {}
         for s in syms:
-            if not random_params and s in self.cs.values:
+            if (not random_params or s in self.fixed) and s in self.cs.values:
                 pt[s] = mpmath.mpmathify(self.cs.values[s])
             elif self.cs.kind == "mechanical" and s in self.cs.p:
                 pt[s] = mpmath.mpf(self.rng.uniform(-2.0, 2.0))

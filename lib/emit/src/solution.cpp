@@ -1,6 +1,7 @@
 // Output of the solve stage: JSON (SPEC.md), text, LaTeX.
 #include <algorithm>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <sstream>
 
@@ -239,6 +240,22 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
       for (const auto& v : k.candidates)
         kj["admissible_constants"].push_back(v.is_integer() ? nlohmann::json(v.to_long()) : nlohmann::json(to_string(v)));
     }
+    if (!k.functions.empty()) {
+      kj["functions"] = nlohmann::json::object();
+      for (const auto& [f, v] : k.functions) kj["functions"][f] = to_string(v);
+    }
+    if (!k.constants.empty()) {
+      kj["constants"] = nlohmann::json::array();
+      for (const auto& c : k.constants) {
+        nlohmann::json cj{{"name", c.symbol.get_name()}, {"role", c.role}};
+        if (auto it = model.parameter_values.find(c.symbol); it != model.parameter_values.end())
+          cj["value"] = to_string(it->second);
+        kj["constants"].push_back(cj);
+      }
+    }
+    if (!k.free.empty()) kj["free"] = k.free;
+    if (!k.steps.empty()) kj["steps"] = k.steps;
+    if (k.J_2) kj["J_2_free"] = k.J2_free;
     if (k.M_d) j["M_d"] = matrix_json(*k.M_d);
     if (k.J_2) j["J_2"] = matrix_json(*k.J_2);
     if (k.M_d_positive) kj["M_d_positive_at_equilibrium"] = *k.M_d_positive;
@@ -330,6 +347,7 @@ std::string simulation_text(const simulate::Simulation& s) {
 std::string solution_text(const solution::Solution& sol, const std::optional<control::Controller>& c,
                           Stage limit) {
   std::ostringstream os;
+  const auto& model = sol.pfaffian.matching.model;
   os << pdes_text(sol.pfaffian);
   for (const auto& s : sol.solutions) {
     os << fmt::format("status: {}{}\n", name(s.status), s.reason.empty() ? "" : " (" + s.reason + ")");
@@ -352,6 +370,19 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
     for (const auto& c : k.conditions) os << "  condition: " << to_string(c) << " = 0\n";
     if (!k.family.empty()) os << "  family: " << k.family << "\n";
     if (k.solution) os << "  chosen: " << k.function << " = " << to_string(*k.solution) << "  [" << k.choice << "]\n";
+    for (const auto& step : k.steps) os << "  step: " << step << "\n";
+    for (const auto& [f, v] : k.functions) os << "  solved: " << f << " = " << to_string(v) << "\n";
+    for (const auto& c : k.constants) {
+      auto it = model.parameter_values.find(c.symbol);
+      os << "  constant: " << c.symbol.get_name()
+         << (it != model.parameter_values.end() ? " = " + to_string(it->second) : std::string()) << "  [" << c.role
+         << "]\n";
+    }
+    if (!k.free.empty()) os << "  free (taken constant): " << fmt::format("{}", fmt::join(k.free, ", ")) << "\n";
+    if (!k.functions.empty() && !k.choice.empty()) os << "  constants: " << k.choice << "\n";
+    if (k.J_2 && !k.J2_free.empty())
+      os << "  J_2: its parameters " << fmt::format("{}", fmt::join(k.J2_free, ", "))
+         << " are left free by the matching and taken 0\n";
     if (k.M_d_positive) os << "  M_d positive definite at the equilibrium: " << (*k.M_d_positive ? "yes" : "no") << "\n";
     if (k.status == Status::solved) os << "  verified (for all p, with J_2): " << (k.verified ? "yes" : "no") << "\n";
   }

@@ -155,6 +155,39 @@ std::optional<ex> rational(const ex& f, const symbol& x, int depth) {
   return result;
 }
 
+// A ratio of two polynomials of degree <= 1 in one cos(g), g linear in x, the denominator's of
+// degree 1 (see raw).
+std::optional<ex> cos_ratio(const ex& f, const symbol& x) {
+  if (!GiNaC::is_a<GiNaC::mul>(f) && !GiNaC::is_a<GiNaC::power>(f)) return std::nullopt;
+  const ex nd = GiNaC::normal(f).numer_denom();
+  GiNaC::exset coss;
+  std::function<void(const ex&)> walk = [&](const ex& e) {
+    if (GiNaC::is_a<GiNaC::function>(e) && e.has(x)) {
+      if (GiNaC::ex_to<GiNaC::function>(e).get_name() == "cos" && is_linear_in(e.op(0), x)) coss.insert(e);
+      else coss.insert(0);  // another function of x: not this case
+      return;
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) walk(e.op(i));
+  };
+  walk(nd);
+  if (coss.size() != 1 || coss.begin()->is_zero()) return std::nullopt;
+  const ex c = *coss.begin();
+  const ex g = c.op(0);
+  symbol t("c_");
+  const ex N = nd.op(0).subs(c == t).expand(), D = nd.op(1).subs(c == t).expand();
+  if (N.has(x) || D.has(x) || !N.is_polynomial(t) || !D.is_polynomial(t) || N.degree(t) > 1 || D.degree(t) != 1)
+    return std::nullopt;
+  const ex alpha = D.coeff(t, 1), beta = D.coeff(t, 0), gamma = N.coeff(t, 1), delta = N.coeff(t, 0);
+  const ex s2 = GiNaC::normal(beta * beta - alpha * alpha);
+  // A real atan needs beta^2 > alpha^2: not where it is a nonpositive number.
+  if (beta.is_zero() || expr::vanishes(s2) || (GiNaC::is_a<GiNaC::numeric>(s2) && !GiNaC::ex_to<GiNaC::numeric>(s2).is_positive()))
+    return std::nullopt;
+  const ex s = GiNaC::sqrt(s2);
+  const ex a = g.diff(x);
+  const ex half = GiNaC::atan((beta - alpha) * GiNaC::tan(g / 2) / s);
+  return (gamma / alpha * g + GiNaC::normal(delta - gamma * beta / alpha) * 2 * half / s) / a;
+}
+
 // Derivative-divides: f = F(g(x)) g'(x) for a subexpression g.
 std::optional<ex> substitution(const ex& f, const symbol& x, int depth) {
   GiNaC::exset cands;
@@ -210,6 +243,18 @@ std::optional<ex> raw(const ex& f, const symbol& x, int depth) {
     if (n == -1) return GiNaC::log(b) / a;
     return GiNaC::pow(b, n + 1) / ((n + 1) * a);
   }
+  // (a x^2 + b x + c)^(-1/2): log(2 sqrt(a) sqrt(Q) + 2 a x + b) / sqrt(a) (the derivative is
+  // the integrand for any a != 0; real where a > 0, the case of a sum of positive squares).
+  if (GiNaC::is_a<GiNaC::power>(f) && f.op(1) == GiNaC::numeric(-1, 2) && is_polynomial_in(f.op(0), x)) {
+    const ex Q = f.op(0).expand();
+    if (Q.degree(x) == 2) {
+      const ex a = Q.coeff(x, 2), b = Q.coeff(x, 1);
+      if (!GiNaC::is_a<GiNaC::numeric>(a) || GiNaC::ex_to<GiNaC::numeric>(a).is_positive()) {
+        const ex ra = GiNaC::sqrt(a);
+        return GiNaC::log(2 * ra * GiNaC::sqrt(Q) + 2 * a * x + b) / ra;
+      }
+    }
+  }
   if (GiNaC::is_a<GiNaC::power>(f) && f.op(1) == -1 && GiNaC::is_a<GiNaC::function>(f.op(0)) &&
       GiNaC::ex_to<GiNaC::function>(f.op(0)).get_name() == "cos" && is_linear_in(f.op(0).op(0), x)) {
     const ex g = f.op(0).op(0);
@@ -228,7 +273,11 @@ std::optional<ex> raw(const ex& f, const symbol& x, int depth) {
     }
     if (auto r = rational(f, x, depth)) return r;
   }
-  return substitution(f, x, depth);
+  if (auto r = substitution(f, x, depth)) return r;
+  // (gamma cos(g) + delta)/(alpha cos(g) + beta), g linear: gamma/alpha g plus, with
+  // s = sqrt(beta^2 - alpha^2), (delta - gamma beta/alpha) 2 atan((beta - alpha) tan(g/2)/s)/s,
+  // all over g' (Weierstrass' substitution); the last resort.
+  return cos_ratio(f, x);
 }
 
 }  // namespace

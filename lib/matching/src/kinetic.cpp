@@ -1,6 +1,7 @@
 // Kinetic-energy matching (see kinetic.hpp).
 #include "idapbc/matching/kinetic.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "idapbc/expr/algebra.hpp"
@@ -154,7 +155,8 @@ Kinetic kinetic_matching(const model::Model& m) {
   return k;
 }
 
-std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& substitution) {
+std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& substitution,
+                                      std::vector<GiNaC::symbol>* free) {
   // Gauss-Jordan elimination on [A | b] with the substitution, in the order of
   // the alphas: the pivot columns are the first independent ones and the free
   // alphas are 0 (the particular solution lsolve gives). Pivots are tested
@@ -214,6 +216,9 @@ std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& subs
       if (!rows[r][j].is_zero() && !expr::vanishes(rows[r][j])) return std::nullopt;
   // Pivot rows: alpha_c + sum_free (...) alpha_free = b, with the free alphas 0.
   for (std::size_t r = 0; r < rank; ++r) sol[k.alpha[pivots[r]]] = rows[r][na];
+  if (free)
+    for (unsigned c = 0; c < na; ++c)
+      if (std::find(pivots.begin(), pivots.end(), c) == pivots.end()) free->push_back(k.alpha[c]);
   GiNaC::matrix J = GiNaC::ex_to<GiNaC::matrix>(GiNaC::ex(k.J2).subs(sol, GiNaC::subs_options::no_pattern));
   for (unsigned i = 0; i < J.rows(); ++i)
     for (unsigned j = 0; j < J.cols(); ++j) J(i, j) = GiNaC::normal(J(i, j));

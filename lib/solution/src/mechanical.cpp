@@ -7,6 +7,7 @@
 // the explicit family f = (C - B)/A. C is chosen from a short list so that
 // M_d is positive definite at the equilibrium; the choice is reported.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,7 @@
 #include "idapbc/expr/print.hpp"
 #include "idapbc/matching/kinetic.hpp"
 #include "idapbc/model/model.hpp"
+#include "ke_system.hpp"
 #include "solve_one.hpp"
 
 namespace idapbc::solution {
@@ -105,109 +107,70 @@ std::vector<GiNaC::numeric> family_values(const model::Model& m, const symbol& C
 }
 
 
-// Replaces f(args) -> u and D[k](f)(args) -> d_k; nullopt if not first order.
-// True if the polynomial P is at most linear in the symbols `d`, jointly.
-bool linear_in(const ex& P, const std::vector<symbol>& d) {
-  symbol t("t");
-  GiNaC::exmap scale;
-  for (const auto& s : d) scale[s] = t * s;
-  return P.subs(scale, GiNaC::subs_options::no_pattern).expand().degree(t) <= 1;
+// M_d's unknown functions in the spec's order; false if an argument is not a coordinate.
+bool ke_unknowns(const model::Model& m, const GiNaC::exset& calls, std::vector<ke::Unknown>& out) {
+  for (const auto& uf : m.spec.unknowns)
+    for (const auto& call : calls) {
+      if (GiNaC::ex_to<GiNaC::function>(call).get_name() != uf.name) continue;
+      ke::Unknown u{call, uf.name, {}};
+      for (std::size_t i = 0; i < call.nops(); ++i) {
+        if (!GiNaC::is_a<symbol>(call.op(i))) return false;
+        u.args.push_back(GiNaC::ex_to<symbol>(call.op(i)));
+      }
+      out.push_back(std::move(u));
+    }
+  return out.size() == calls.size();
 }
 
-// A kinetic-energy condition (a polynomial in q, the parameters, the unknown function's
-// value and derivatives) without the factors that are nonzero wherever M_d is admissible:
-// powers of det(M_d), which clearing the denominators of M_d^-1 brings in, and the content
-// (the gcd of the coefficients as a polynomial in the unknown's value and derivatives,
-// nonzero generically).  Much cheaper than a full factorization, which is the fallback when
-// the rest is not linear in the derivatives; from a factorization only the factors that
-// carry the unknown are kept, without multiplicity.
-ex essential_part(const ex& c, const ex& det) {
-  GiNaC::exmap repl;
-  ex P = c.to_polynomial(repl).expand();
-  std::vector<symbol> values, derivatives;  // temporary symbols standing for f(...), D[k](f)(...)
-  for (const auto& [s, v] : repl) {
-    if (expr::unknown_function_calls(v).empty()) continue;
-    (GiNaC::is_a<GiNaC::fderivative>(v) ? derivatives : values).push_back(GiNaC::ex_to<symbol>(s));
+// Several unknowns, or one with an algebraic condition or none: the general solver
+// (ke_system.hpp). Its constants become parameters of the design, the design search's to
+// choose (tuned in [-10, 10]) unless the spec fixes them.
+void system_stage(KineticStage& out, const std::vector<ke::Unknown>& unknowns, const Deadline& deadline) {
+  Kinetic& kin = out.kinetic;
+  model::Model& m0 = out.pfaffian.matching.model;
+  ke::System sys = ke::solve_system(kin.conditions, unknowns, m0, m0.spec.symbols, deadline);
+  std::vector<std::string> names;
+  for (const auto& u : unknowns) names.push_back(u.name);
+  kin.function = fmt::format("{}", fmt::join(names, ", "));
+  kin.steps = sys.steps;
+  kin.free = sys.free;
+  if (!sys.pdes.empty()) kin.pde = sys.pdes.front();
+  if (!sys.solved) {
+    kin.status = Status::unsolved;
+    kin.reason = sys.reason;
+    return;
   }
-  if (values.empty() && derivatives.empty()) return c;
-  std::vector<symbol> unknowns = values;
-  unknowns.insert(unknowns.end(), derivatives.begin(), derivatives.end());
-  auto has_unknown = [&](const ex& e) {
-    for (const auto& u : unknowns)
-      if (e.has(u)) return true;
-    return false;
-  };
-  // The content: the gcd of the coefficients of the monomials in the unknowns, smallest
-  // first (their gcd is small quickly, and then cheap).
-  auto without_content = [&](const ex& Q) {
-    GiNaC::exmap coeffs;
-    const ex terms = GiNaC::is_a<GiNaC::add>(Q) ? Q : GiNaC::lst{Q};
-    for (std::size_t i = 0; i < terms.nops(); ++i) {
-      const ex t = terms.op(i);
-      ex mono = 1, rest = 1;
-      const ex factors = GiNaC::is_a<GiNaC::mul>(t) ? t : GiNaC::lst{t};
-      for (std::size_t j = 0; j < factors.nops(); ++j)
-        (has_unknown(factors.op(j)) ? mono : rest) *= factors.op(j);
-      coeffs[mono] += rest;
+  kin.status = Status::solved;
+  kin.functions = sys.values;
+  out.solved = sys.substitution;
+  std::vector<std::string> tuned;
+  for (const auto& c : sys.constants) {
+    kin.constants.push_back({c.symbol, c.role});
+    spec::Parameter* declared = nullptr;
+    for (auto& par : m0.spec.parameters)
+      if (par.symbol.is_equal(c.symbol)) declared = &par;
+    if (declared && declared->value) continue;  // the spec fixes it
+    if (!declared) {
+      m0.spec.parameters.push_back(spec::Parameter{c.symbol.get_name(), c.symbol, c.written, {}});
+      declared = &m0.spec.parameters.back();
     }
-    std::vector<ex> cs;
-    for (const auto& [m, k] : coeffs)
-      if (!k.is_zero()) cs.push_back(k);
-    std::sort(cs.begin(), cs.end(),
-              [](const ex& a, const ex& b) { return expr::tree_size(a) < expr::tree_size(b); });
-    ex g = 0;
-    for (const auto& k : cs) {
-      g = g.is_zero() ? k : GiNaC::gcd(g, k);
-      if (GiNaC::is_a<GiNaC::numeric>(g)) return Q;
-    }
-    ex q;
-    return !g.is_zero() && GiNaC::divide(Q, g, q) ? q.expand() : Q;
-  };
-  // Powers of det(M_d)'s part that carries the unknowns, then the content.
-  const ex D = without_content(det.to_polynomial(repl).expand());
-  ex q;
-  if (has_unknown(D) && GiNaC::is_a<GiNaC::add>(D))
-    for (int k = 0; k < 16 && GiNaC::divide(P, D, q); ++k) P = q.expand();
-  P = without_content(P);
-  if (!linear_in(P, derivatives)) {
-    const ex f = GiNaC::factor(P);
-    ex keep = 1;
-    const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
-    for (std::size_t i = 0; i < fs.nops(); ++i) {
-      const ex b = GiNaC::is_a<GiNaC::power>(fs.op(i)) ? fs.op(i).op(0) : fs.op(i);
-      if (has_unknown(b)) keep *= b;
-    }
-    P = keep;
+    declared->value = c.written;
+    m0.parameter_values[c.symbol] = c.written;
+    // The box: [-10, 10], widened to ten times the first admissible value.
+    const GiNaC::numeric w = std::max(GiNaC::numeric(10), 10 * GiNaC::abs(c.written));
+    if (!c.box) m0.spec.tune.push_back(spec::Tuned{c.symbol, -w, w, {}});
+    tuned.push_back(c.symbol.get_name());
   }
-  return P.subs(repl, GiNaC::subs_options::no_pattern).expand();
-}
-
-std::optional<ex> to_symbols(const ex& c, const ex& call, const symbol& u, const std::vector<symbol>& d) {
-  GiNaC::exmap rep;
-  bool ok = true;
-  std::function<void(const ex&)> walk = [&](const ex& e) {
-    if (GiNaC::is_a<GiNaC::fderivative>(e)) {
-      const auto& fd = GiNaC::ex_to<GiNaC::fderivative>(e);
-      if (fd.get_serial() != GiNaC::ex_to<GiNaC::function>(call).get_serial()) {
-        ok = false;
-        return;
-      }
-      GiNaC::paramset ps = fd.derivatives();
-      if (ps.size() != 1) {
-        ok = false;
-        return;
-      }
-      rep[e] = d[*ps.begin()];
-      return;
-    }
-    for (std::size_t i = 0; i < e.nops(); ++i) walk(e.op(i));
-  };
-  walk(c);
-  if (!ok) return std::nullopt;
-  ex r = c.subs(rep, GiNaC::subs_options::no_pattern);
-  r = r.subs(call == u, GiNaC::subs_options::no_pattern);
-  if (!expr::unknown_function_calls(r).empty()) return std::nullopt;
-  return r;
+  if (!tuned.empty())
+    kin.choice = fmt::format("{} chosen by the design search (each in [-10, 10], or ten times its first admissible value, unless the spec "
+                             "names it); "
+                             "first admissible values {}",
+                             fmt::join(tuned, ", "), [&] {
+                               std::vector<std::string> v;
+                               for (const auto& c : sys.constants)
+                                 v.push_back(c.symbol.get_name() + " = " + expr::print(c.written));
+                               return fmt::format("{}", fmt::join(v, ", "));
+                             }());
 }
 
 // The kinetic-energy stage's work (see solve_kinetic): the conditions, and M_d's unknown
@@ -219,10 +182,11 @@ void kinetic_stage(KineticStage& out, const Deadline& deadline) {
   matching::Kinetic& km = out.matching;
   // Only the factors that can vanish on an admissible M_d (see essential_part).
   const ex det_Md = GiNaC::normal(m0.M_d.determinant()).numer();
-  for (auto& c : km.conditions) c = essential_part(c, det_Md);
+  for (auto& c : km.conditions) c = ke::essential_part(c, det_Md);
   kin.conditions = km.conditions;
 
   GiNaC::exset calls;
+  std::vector<ke::Unknown> unknowns;
   for (unsigned i = 0; i < m0.M_d.rows(); ++i)
     for (unsigned j = 0; j < m0.M_d.cols(); ++j) collect_calls(m0.M_d(i, j), calls);
   GiNaC::exmap& solved = out.solved;  // f(args) -> expression, D[k](f)(args) -> derivative
@@ -234,125 +198,69 @@ void kinetic_stage(KineticStage& out, const Deadline& deadline) {
       return;
     }
     kin.status = Status::solved;
-  } else if (calls.size() > 1) {
+  } else if (!ke_unknowns(m0, calls, unknowns)) {
     kin.status = Status::unsolved;
-    kin.reason = "M_d contains several unknown functions; only one is solved for";
+    kin.reason = "the unknown function's arguments must be coordinates";
+  } else if (calls.size() > 1) {
+    system_stage(out, unknowns, deadline);
   } else {
-    const ex call = *calls.begin();
-    const std::string fname = GiNaC::ex_to<GiNaC::function>(call).get_name();
+    const ke::Unknown& f = unknowns.front();
+    const ex call = f.call;
+    const std::string fname = f.name;
     kin.function = fname;
-    bool stuck = false;  // a reason why not was found
     auto unsolved = [&](std::string reason) {
       kin.status = Status::unsolved;
       kin.reason = std::move(reason);
-      stuck = true;
     };
-    std::vector<symbol> args;
-    for (std::size_t i = 0; i < call.nops(); ++i) {
-      if (!GiNaC::is_a<symbol>(call.op(i))) {
-        unsolved("the unknown function's arguments must be coordinates");
-      } else {
-        args.push_back(GiNaC::ex_to<symbol>(call.op(i)));
-      }
-    }
     symbol u(fname);
-    std::vector<symbol> d;
-    for (std::size_t k = 0; k < args.size(); ++k) d.emplace_back("d" + std::to_string(k));
-    std::vector<matching::Pde> pdes;
-    for (const auto& c : kin.conditions) {
-      if (stuck) break;
-      auto cs = to_symbols(c, call, u, d);
-      if (!cs) {
-        unsolved("the kinetic-energy conditions are not first order in " + fname);
-        break;
-      }
-      matching::Pde p;
-      p.unknown = u;
-      p.variables = args;
-      GiNaC::exmap dzero;
-      for (const auto& di : d) dzero[di] = 0;
-      for (const auto& di : d) {
-        ex P = GiNaC::normal(cs->diff(di));
-        if (P.has(d[0]) || (d.size() > 1 && P.has(d[1]))) {
-          unsolved("the kinetic-energy conditions are not linear in the derivatives of " + fname);
-        }
-        p.coefficients.push_back(P);
-      }
-      p.rhs = GiNaC::normal(-cs->subs(dzero));
-      for (const auto& q : m0.coordinates)
-        if (std::find(args.begin(), args.end(), q) == args.end())
-          for (const auto& e : p.coefficients)
-            if (e.has(q) || p.rhs.has(q))
-              unsolved("the conditions depend on " + q.get_name() + ", which " + fname +
-                       " does not take as an argument");
-      bool all_zero = true;
-      for (const auto& e : p.coefficients)
-        if (!e.is_zero()) all_zero = false;
-      if (all_zero) {
-        unsolved("a kinetic-energy condition is algebraic in " + fname);
-      }
-      p.origin = "kinetic-energy matching (J_2 eliminated)";
-      pdes.push_back(p);
-    }
-    if (!stuck && !pdes.empty()) {
+    const ke::Pdes built = ke::one_unknown_pdes(kin.conditions, f, u, m0.coordinates);
+    // An algebraic condition, or none: the general solver (case splits, a free function).
+    if (kin.conditions.empty() || built.reason == "a kinetic-energy condition is algebraic in " + fname) {
+      system_stage(out, unknowns, deadline);
+    } else if (!built.reason.empty()) {
+      unsolved(built.reason);
+    } else {
+      const std::vector<matching::Pde>& pdes = built.pdes;
       std::vector<const matching::Pde*> ptrs;
       for (const auto& p : pdes) ptrs.push_back(&p);
       std::vector<pfaffian::System> none;
       Solved ks = solve_one(ptrs, deadline, none, out.pfaffian.matching.model.parameter_values);
       kin.pde = ks;
       if (ks.timed_out) throw Timeout();  // the conditions and what was found are kept
-      // An invariant linear in u gives u = (C - B)/A.
-      std::optional<std::pair<ex, ex>> family;
-      for (const auto& inv : ks.invariants) {
-        if (!inv.value.has(u)) continue;
-        ex A = GiNaC::normal(inv.value.diff(u));
-        if (A.has(u)) continue;
-        ex B = GiNaC::normal(inv.value - A * u);
-        if (B.has(u)) continue;
-        family = std::make_pair(A, B);
-        break;
-      }
-      // A linear PDE (the conditions free of f itself): f = Phi(invariants) + particular, of
-      // which Phi = C is a family.
-      if (!family && !ks.implicit && !ks.multiplier && ks.particular) family = std::make_pair(ex(1), -*ks.particular);
-      // Any invariant linear in f gives a family of solutions (checked below by substitution),
+      // An invariant A u^k + B gives u = ((C - B)/A)^(1/k), checked below by substitution,
       // whether or not all invariants were found.
+      const std::optional<ke::FamilyForm> family = ke::family_form(ks, u);
       if (!family) {
-        unsolved("no first integral of the kinetic-energy PDE is linear in " + fname);
+        unsolved("no first integral of the kinetic-energy PDE is of the form A " + fname + "^k + B");
       } else {
         // (the table is this stage's own copy of the spec's)
         const symbol C = family_constant(m0, out.pfaffian.matching.model.spec.symbols);
-        ex fam = GiNaC::normal((C - family->second) / family->first);
-        kin.family = fname + " = " + expr::print(fam) + " (" + C.get_name() + " constant)";
-        // f and its derivatives replaced by `value` (in the KE conditions and M_d).
-        auto substitution = [&](const ex& value) {
-          GiNaC::exmap sub;
-          sub[call] = value;
-          for (std::size_t k = 0; k < args.size(); ++k) {
-            GiNaC::paramset ps{static_cast<unsigned>(k)};
-            sub[GiNaC::fderivative(GiNaC::ex_to<GiNaC::function>(call).get_serial(), ps,
-                                   GiNaC::exvector(call.begin(), call.end()))] = value.diff(args[k]);
-          }
-          return sub;
-        };
+        auto substitution = [&](const ex& value) { return ke::substitution(f, value); };
         auto conditions_hold = [&](const GiNaC::exmap& sub) {
           for (const auto& c : kin.conditions)
             if (!expr::vanishes(c.subs(sub, GiNaC::subs_options::no_pattern))) return false;
           return true;
         };
-        // The admissible constants, in a fixed order: the KE conditions hold (checked by
-        // substitution), M_d is nonsingular and, where x* is given, positive definite there.
-        for (const GiNaC::numeric& cv : family_values(m0, C)) {
-          ex uc = GiNaC::normal(fam.subs(C == cv));
-          if (uc.is_zero()) continue;
-          GiNaC::exmap sub = substitution(uc);
-          if (!conditions_hold(sub)) continue;
-          GiNaC::matrix Md = subs_matrix(m0.M_d, sub);
-          if (expr::vanishes(Md.determinant())) continue;
-          auto pd = md_positive(Md, m0);
-          if (pd && !*pd) continue;
-          kin.candidates.push_back(cv);
+        // An even power: the branch + first, then -.
+        ex fam;
+        for (int sign : family->power % 2 == 0 ? std::vector<int>{1, -1} : std::vector<int>{1}) {
+          fam = ke::family_value(*family, C, sign);
+          // The admissible constants, in a fixed order: the KE conditions hold (checked by
+          // substitution), M_d is nonsingular and, where x* is given, positive definite there.
+          for (const GiNaC::numeric& cv : family_values(m0, C)) {
+            ex uc = GiNaC::normal(fam.subs(C == cv));
+            if (uc.is_zero()) continue;
+            GiNaC::exmap sub = substitution(uc);
+            if (!conditions_hold(sub)) continue;
+            GiNaC::matrix Md = subs_matrix(m0.M_d, sub);
+            if (expr::vanishes(Md.determinant())) continue;
+            auto pd = md_positive(Md, m0);
+            if (pd && !*pd) continue;
+            kin.candidates.push_back(cv);
+          }
+          if (!kin.candidates.empty()) break;
         }
+        kin.family = fname + " = " + expr::print(fam) + " (" + C.get_name() + " constant)";
         if (kin.candidates.empty()) {
           unsolved(fmt::format("no value of {} in {} gives a nonsingular, positive definite M_d", C.get_name(),
                                expr::print_numbers(family_values(m0, C))));
@@ -378,11 +286,8 @@ void kinetic_stage(KineticStage& out, const Deadline& deadline) {
           }
         }
       }
-    } else if (!stuck) {
-      unsolved("no kinetic-energy condition constrains " + fname);
     }
   }
-
 }
 
 // The potential-energy stage's work (see solve_potential): M_d and J_2 from the kinetic stage,
@@ -396,7 +301,10 @@ void potential_stage(Solution& out, const KineticStage& k, const Deadline& deadl
     m1.Md_Minv = subs_matrix(m0.Md_Minv, solved_map);
     kin.M_d = m1.M_d;
     kin.M_d_positive = md_positive(m1.M_d, m1);
-    kin.J_2 = matching::solve_J2(k.matching, solved_map);
+    std::vector<symbol> free_alphas;
+    kin.J_2 = matching::solve_J2(k.matching, solved_map, &free_alphas);
+    kin.J2_free.clear();
+    for (const auto& a : free_alphas) kin.J2_free.push_back(a.get_name());
     kin.verified = kin.J_2 && matching::kinetic_holds(k.matching, solved_map, *kin.J_2);
     out.pfaffian = pfaffian::derive_pfaffian(matching::derive_matching(m1));
     std::vector<const matching::Pde*> ptrs;

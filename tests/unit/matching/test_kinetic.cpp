@@ -463,7 +463,9 @@ TEST(Kinetic, PointMassSecondVariantNoFalseClaim) {
   }
 }
 
-TEST(Kinetic, TwoUnknownFunctionsAreNotGuessed) {
+// Two unknowns, diag(f, h), M = I: the one condition is h h' = 0. Its cases h' = 0 and h = 0
+// (M_d singular, rejected); f is in no condition: free, taken constant and reported.
+TEST(Kinetic, TwoUnknownFunctionsOneFreeIsReported) {
   auto s = solve(R"Y(name: t
 unknowns: {f: [q2], h: [q2]}
 mechanical:
@@ -475,9 +477,98 @@ design:
   M_d: [["f(q2)", 0], [0, "h(q2)"]]
 )Y");
   ASSERT_TRUE(s.kinetic);
-  EXPECT_EQ(s.kinetic->status, Status::unsolved);
+  const auto& k = *s.kinetic;
+  EXPECT_EQ(k.status, Status::solved) << k.reason;
+  EXPECT_TRUE(k.verified);
+  ASSERT_EQ(k.free.size(), 1u);
+  EXPECT_EQ(k.free[0], "f");
+  ASSERT_EQ(k.functions.size(), 2u);
+  ASSERT_EQ(k.constants.size(), 2u);
+  // Both values are constants (no q2), and the rejected case is recorded.
+  for (const auto& [name, v] : k.functions) EXPECT_FALSE(v.has(sym_of(s.pfaffian.matching.model, "q2"))) << name;
+  bool rejected = false;
+  for (const auto& st : k.steps) rejected = rejected || st.find("rejected: h(q2) = 0 solved for h: M_d is singular") != std::string::npos;
+  EXPECT_TRUE(rejected);
+}
+
+// m12^2 = 0 is solved m12 = 0 (the issue's ball-and-beam example with m11 constant), m22 free.
+TEST(Kinetic, SquareConditionSolvedAlgebraically) {
+  auto s = solve(R"Y(name: t
+parameters: {L: 1, g: 9.81, a: 2}
+unknowns: {m12: [q1], m22: [q1]}
+mechanical:
+  q: [q1, q2]
+  M: [[1, 0], [0, "L^2 + q1^2"]]
+  V: "g*q1*sin(q2)"
+  G: [[0], [1]]
+design:
+  M_d: [[a, "m12(q1)"], ["m12(q1)", "m22(q1)"]]
+  equilibrium: {q1: 0, q2: 0}
+)Y");
+  ASSERT_TRUE(s.kinetic);
+  const auto& k = *s.kinetic;
+  EXPECT_EQ(k.status, Status::solved) << k.reason;
+  EXPECT_TRUE(k.verified);
+  ASSERT_EQ(k.functions.size(), 2u);
+  EXPECT_EQ(k.functions[0].first, "m12");
+  EXPECT_TRUE(k.functions[0].second.is_zero());
+  EXPECT_EQ(k.free, std::vector<std::string>{"m22"});
+}
+
+// The separable ODE m11 m11' = 2 k^2 q1 (ball and beam, m12 = k (L^2 + q1^2)): a first integral
+// quadratic in the unknown, m11 = sqrt(2 k^2 q1^2 - C), verified by substitution.
+TEST(Kinetic, QuadraticFirstIntegralGivesARootFamily) {
+  auto s = solve(R"Y(name: t
+parameters: {L: 1, g: 9.81, k: 1}
+unknowns: {m11: [q1], m22: [q1]}
+mechanical:
+  q: [q1, q2]
+  M: [[1, 0], [0, "L^2 + q1^2"]]
+  V: "g*q1*sin(q2)"
+  G: [[0], [1]]
+design:
+  M_d: [["m11(q1)", "k*(L^2 + q1^2)"], ["k*(L^2 + q1^2)", "m22(q1)"]]
+  equilibrium: {q1: 0, q2: 0}
+)Y");
+  ASSERT_TRUE(s.kinetic);
+  const auto& k = *s.kinetic;
+  EXPECT_EQ(k.status, Status::solved) << k.reason;
+  EXPECT_TRUE(k.verified);
+  ASSERT_EQ(k.functions.size(), 2u);
+  const auto& m = s.pfaffian.matching.model;
+  const GiNaC::ex q1 = sym_of(m, "q1");
+  const GiNaC::ex m11 = k.functions[0].second;
+  const GiNaC::ex kk = sym_of(m, "k");
+  // m11 m11' - 2 k^2 q1 = 0, whatever C is.
+  EXPECT_TRUE(expr::vanishes(m11 * m11.diff(GiNaC::ex_to<GiNaC::symbol>(q1)) - 2 * kk * kk * q1));
+  EXPECT_FALSE(expr::vanishes(m11.diff(GiNaC::ex_to<GiNaC::symbol>(q1)) - 2 * kk * kk * q1));
+  EXPECT_EQ(k.constants.size(), 2u);
+  ASSERT_TRUE(k.M_d_positive);
+  EXPECT_TRUE(*k.M_d_positive);
+}
+
+// Must fail: M_d = diag(f, f) with M = diag(1, 1 + q1^2) cannot match (the condition
+// f f' (1 + q1^2)^2 = 0 leaves f constant, and then a second condition is violated) -- or, when
+// the matching has no admissible case, the kinetic stage says so instead of claiming a solution.
+TEST(Kinetic, NoAdmissibleCaseIsUnsolvedNotAGuess) {
+  auto s = solve(R"Y(name: t
+parameters: {g: 9.81}
+unknowns: {m12: [q1], m22: [q1]}
+mechanical:
+  q: [q1, q2]
+  M: [[1, 0], [0, "1 + q1^2"]]
+  V: "g*q1*sin(q2)"
+  G: [[0], [1]]
+design:
+  M_d: [[0, "m12(q1)"], ["m12(q1)", "m22(q1)"]]
+  equilibrium: {q1: 0, q2: 0}
+)Y");
+  ASSERT_TRUE(s.kinetic);
+  // M_d11 = 0 forces m12 = 0 (the condition m12^2 q1 = 0): M_d singular in every case.
+  EXPECT_NE(s.kinetic->status, Status::solved);
   EXPECT_FALSE(s.kinetic->verified);
   EXPECT_NE(s.status(), Status::solved);
+  EXPECT_NE(s.kinetic->reason.find("singular"), std::string::npos) << s.kinetic->reason;
 }
 
 namespace {

@@ -33,8 +33,9 @@ struct Kinetic {
 Kinetic kinetic_matching(const model::Model& m);
 
 // J_2 for a solved M_d: a particular solution of A alpha = b (free alphas 0),
-// or nullopt when there is none.
-std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& substitution);
+// or nullopt when there is none. `free` (when given) receives the alphas left free.
+std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& substitution,
+                                      std::vector<GiNaC::symbol>* free = nullptr);
 
 // True if the matching expression vanishes identically (all p) with the
 // substitution and J_2 = J.

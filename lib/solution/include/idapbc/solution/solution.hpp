@@ -65,6 +65,19 @@ struct Kinetic {
   std::string reason;
   std::optional<GiNaC::ex> H_d;       // p' M_d^-1 p / 2 + V_d (with Phi)
   bool timed_out = false;             // the time limit was reached in this stage
+  // Several unknowns (or one with algebraic conditions): each function's value, the constants
+  // introduced (integration constants; a free function's), which are parameters of the design
+  // (their values are the model's), the functions no condition determines, and the steps and
+  // cases of the solution in order.
+  struct Constant {
+    GiNaC::symbol symbol;
+    std::string role;
+  };
+  std::vector<std::pair<std::string, GiNaC::ex>> functions;
+  std::vector<Constant> constants;
+  std::vector<std::string> free;
+  std::vector<std::string> steps;
+  std::vector<std::string> J2_free;   // J_2's parameters left free by the matching (taken 0)
 };
 
 struct Solution {

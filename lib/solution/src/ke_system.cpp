@@ -1,0 +1,590 @@
+// The kinetic-energy conditions of M_d's unknown functions (see ke_system.hpp).
+#include "ke_system.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/gave_up.hpp"
+#include "idapbc/expr/print.hpp"
+#include "idapbc/matching/matching.hpp"
+
+namespace idapbc::solution::ke {
+
+namespace {
+
+using GiNaC::ex;
+using GiNaC::symbol;
+
+// True if the polynomial P is at most linear in the symbols `d`, jointly.
+bool linear_in(const ex& P, const std::vector<symbol>& d) {
+  symbol t("t");
+  GiNaC::exmap scale;
+  for (const auto& s : d) scale[s] = t * s;
+  return P.subs(scale, GiNaC::subs_options::no_pattern).expand().degree(t) <= 1;
+}
+
+// f(args) -> u and D[k](f)(args) -> d[k]; nullopt if a derivative is not first order or the
+// expression holds another unknown.
+std::optional<ex> to_symbols(const ex& c, const ex& call, const symbol& u, const std::vector<symbol>& d) {
+  GiNaC::exmap rep;
+  bool ok = true;
+  std::function<void(const ex&)> walk = [&](const ex& e) {
+    if (GiNaC::is_a<GiNaC::fderivative>(e)) {
+      const auto& fd = GiNaC::ex_to<GiNaC::fderivative>(e);
+      GiNaC::paramset ps = fd.derivatives();
+      if (fd.get_serial() != GiNaC::ex_to<GiNaC::function>(call).get_serial() || ps.size() != 1) {
+        ok = false;
+        return;
+      }
+      rep[e] = d[*ps.begin()];
+      return;
+    }
+    for (std::size_t i = 0; i < e.nops(); ++i) walk(e.op(i));
+  };
+  walk(c);
+  if (!ok) return std::nullopt;
+  ex r = c.subs(rep, GiNaC::subs_options::no_pattern);
+  r = r.subs(call == u, GiNaC::subs_options::no_pattern);
+  if (!expr::unknown_function_calls(r).empty()) return std::nullopt;
+  return r;
+}
+
+bool has_derivative(const ex& e) {
+  for (const auto& c : expr::unknown_function_calls(e))
+    if (GiNaC::is_a<GiNaC::fderivative>(c)) return true;
+  return false;
+}
+
+// The unknowns (their indices, in the spec's order) whose value or derivative occurs in e, and
+// those whose derivative does.
+std::pair<std::vector<std::size_t>, std::vector<std::size_t>> occurring(const ex& e, const std::vector<Unknown>& us) {
+  std::vector<std::size_t> all, with_d;
+  const GiNaC::exset calls = expr::unknown_function_calls(e);
+  for (std::size_t i = 0; i < us.size(); ++i) {
+    const unsigned serial = GiNaC::ex_to<GiNaC::function>(us[i].call).get_serial();
+    bool any = false, d = false;
+    for (const auto& c : calls) {
+      if (GiNaC::is_a<GiNaC::fderivative>(c)) {
+        if (GiNaC::ex_to<GiNaC::fderivative>(c).get_serial() == serial) any = d = true;
+      } else if (GiNaC::ex_to<GiNaC::function>(c).get_serial() == serial) {
+        any = true;
+      }
+    }
+    if (any) all.push_back(i);
+    if (d) with_d.push_back(i);
+  }
+  return {all, with_d};
+}
+
+std::string show(const ex& e) { return expr::print(e); }
+
+// Deterministic order of expressions: size, then printed form.
+bool simpler(const ex& a, const ex& b) {
+  const std::size_t sa = expr::tree_size(a), sb = expr::tree_size(b);
+  return sa != sb ? sa < sb : show(a) < show(b);
+}
+
+// The factors of the polynomial e that carry an unknown, without multiplicity, simplest first.
+std::vector<ex> unknown_factors(const ex& e) {
+  GiNaC::exmap repl;
+  const ex P = e.to_polynomial(repl);
+  ex f = P;
+  expr::cas_attempt([&] { f = GiNaC::factor(P); }, [&](const std::exception&) {});
+  std::vector<ex> out;
+  const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
+  for (std::size_t i = 0; i < fs.nops(); ++i) {
+    const ex b0 = GiNaC::is_a<GiNaC::power>(fs.op(i)) ? fs.op(i).op(0) : fs.op(i);
+    const ex b = b0.subs(repl, GiNaC::subs_options::no_pattern).expand();
+    if (expr::unknown_function_calls(b).empty()) continue;
+    if (std::none_of(out.begin(), out.end(), [&](const ex& o) { return o.is_equal(b); })) out.push_back(b);
+  }
+  if (out.empty()) out.push_back(e);
+  std::sort(out.begin(), out.end(), simpler);
+  return out;
+}
+
+struct State {
+  std::vector<std::pair<std::size_t, ex>> values;  // unknown index -> value (may hold other unknowns)
+  std::vector<Constant> constants;
+  std::vector<std::string> free, steps;
+  std::vector<Solved> pdes;
+  std::size_t pe_terms = 0;  // nonzero entries of G_perp M_d M^-1 (the potential-energy PDE's)
+};
+
+class Solver {
+ public:
+  Solver(const std::vector<Unknown>& us, const model::Model& m, expr::SymbolTable& table, const Deadline& deadline)
+      : us_(us), m_(m), table_(table), deadline_(deadline) {}
+
+  // Every unknown of the state replaced by its value (values may refer to other unknowns).
+  ex apply(const State& st, const ex& e) const {
+    GiNaC::exmap sub;
+    for (const auto& [i, v] : st.values) {
+      const GiNaC::exmap s = substitution(us_[i], v);
+      sub.insert(s.begin(), s.end());
+    }
+    ex r = e;
+    for (std::size_t k = 0; k <= us_.size() && !sub.empty(); ++k) {
+      const ex next = r.subs(sub, GiNaC::subs_options::no_pattern);
+      if (next.is_equal(r)) break;
+      r = next;
+    }
+    return r;
+  }
+
+  // A condition after the substitution: its essential polynomial, or 0.
+  ex reduce(const State& st, const ex& c, const ex& det) const {
+    const ex e = GiNaC::normal(apply(st, c)).numer();
+    if (expr::unknown_function_calls(e).empty()) return expr::vanishes(e) ? ex(0) : e;
+    return essential_part(e, det);
+  }
+
+  // A constant: the spec's parameter of that name when it declares one no expression uses,
+  // else a new name.
+  Constant constant(const std::string& preferred, const std::string& role) {
+    Constant c{table_.internal_symbol(preferred), role, std::nullopt, std::nullopt, 0};
+    for (const auto& par : m_.spec.parameters)
+      if (par.name == preferred && !used(par.symbol)) {
+        c.symbol = par.symbol;
+        c.value = par.value;
+        for (const auto& t : m_.spec.tune)
+          if (t.symbol.is_equal(par.symbol)) c.box = std::make_pair(t.lo, t.hi);
+      }
+    return c;
+  }
+
+  std::optional<State> run(State st, std::vector<ex> conds, int depth) {
+    deadline_.check();
+    if (depth > 32) {
+      failure_ = "the kinetic-energy conditions need more than 32 steps";
+      return std::nullopt;
+    }
+    const ex det = GiNaC::normal(apply(st, md_det_)).numer();
+    std::vector<ex> live;
+    for (const auto& c : conds) {
+      const ex r = reduce(st, c, det);
+      if (r.is_zero()) continue;
+      if (expr::unknown_function_calls(r).empty()) {
+        failure_ = "a kinetic-energy condition reduces to " + show(r) + " = 0";
+        return std::nullopt;
+      }
+      live.push_back(r);
+    }
+    if (live.empty()) return finish(std::move(st));
+    std::stable_sort(live.begin(), live.end(), [&](const ex& a, const ex& b) {
+      const std::size_t na = occurring(a, us_).first.size(), nb = occurring(b, us_).first.size();
+      return na != nb ? na < nb : simpler(a, b);
+    });
+    const ex c = live.front();
+    const std::vector<ex> rest(live.begin() + 1, live.end());
+    const std::vector<ex> factors = unknown_factors(c);
+    if (factors.size() > 1) {  // a product = 0: each factor a case
+      // Every case is tried; of the admissible ones the one whose potential-energy PDE keeps the
+      // most derivatives of V_d (a case that removes one shapes fewer coordinates), the first
+      // of those in the order tried.
+      std::vector<std::string> notes;
+      std::optional<State> best;
+      std::size_t best_k = 0;
+      for (std::size_t k = 0; k < factors.size(); ++k) {
+        State s = st;
+        s.steps.push_back(fmt::format("case {} of {}: {} = 0", k + 1, factors.size(), show(factors[k])));
+        std::vector<ex> cs{factors[k]};
+        cs.insert(cs.end(), rest.begin(), rest.end());
+        auto r = run(std::move(s), cs, depth + 1);
+        if (!r) {
+          notes.push_back(fmt::format("case {} ({} = 0) rejected: {}", k + 1, show(factors[k]), failure_));
+        } else if (!best || r->pe_terms > best->pe_terms) {
+          if (best)
+            notes.push_back(fmt::format("case {} admissible, not taken: its potential-energy PDE has fewer terms",
+                                        best_k + 1));
+          best = std::move(r);
+          best_k = k;
+        } else {
+          notes.push_back(fmt::format("case {} admissible, not taken: its potential-energy PDE has {} terms", k + 1,
+                                      r->pe_terms < best->pe_terms ? "fewer" : "no more"));
+        }
+      }
+      if (best) {
+        best->steps.insert(best->steps.begin() + static_cast<long>(st.steps.size()) + 1, notes.begin(), notes.end());
+        return best;
+      }
+      failure_ = fmt::format("no case of {} = 0 gives an admissible M_d ({})", show(c), fmt::join(notes, "; "));
+      return std::nullopt;
+    }
+    const auto [all, with_d] = occurring(c, us_);
+    if (with_d.empty()) return algebraic(std::move(st), c, all, rest, depth);
+    // Derivatives: the first unknown with one is solved for, the others in c are left free.
+    const std::size_t target = with_d.front();
+    for (std::size_t i : all)
+      if (i != target) st = make_free(std::move(st), i, fmt::format("left free by {} = 0", show(c)));
+    std::vector<ex> mine{GiNaC::normal(apply(st, c)).numer()}, others;
+    for (const auto& r : rest) {
+      const ex e = GiNaC::normal(apply(st, r)).numer();
+      const auto occ = occurring(e, us_).first;
+      (occ.size() == 1 && occ.front() == target ? mine : others).push_back(e);
+    }
+    return ode(std::move(st), target, mine, others, depth);
+  }
+
+  std::string failure() const { return failure_; }
+  void set_det(const ex& det) { md_det_ = det; }
+
+ private:
+  bool used(const symbol& p) const {
+    auto in = [&](const GiNaC::matrix& M) {
+      for (unsigned i = 0; i < M.rows(); ++i)
+        for (unsigned j = 0; j < M.cols(); ++j)
+          if (M(i, j).has(p)) return true;
+      return false;
+    };
+    bool u = m_.V.has(p) || in(m_.M) || in(m_.G) || in(m_.M_d) || in(m_.Md_Minv) || in(m_.Kv);
+    for (const auto& [x, v] : m_.equilibrium) u = u || v.has(p);
+    return u;
+  }
+
+  bool known(const State& st, std::size_t i) const {
+    return std::any_of(st.values.begin(), st.values.end(), [&](const auto& v) { return v.first == i; });
+  }
+
+  State make_free(State st, std::size_t i, const std::string& why) {
+    if (known(st, i)) return st;
+    Constant k = constant(us_[i].name + "_0", us_[i].name + " (free: " + why + ")");
+    st.values.push_back({i, k.symbol});
+    st.free.push_back(us_[i].name);
+    st.steps.push_back(fmt::format("{} {}: taken constant, {} = {}", us_[i].name, why, us_[i].name,
+                                   k.symbol.get_name()));
+    st.constants.push_back(std::move(k));
+    return st;
+  }
+
+  // c = 0 without derivatives: solved for the first unknown (spec order) occurring as A f^k + B.
+  std::optional<State> algebraic(State st, const ex& c, const std::vector<std::size_t>& all,
+                                 const std::vector<ex>& rest, int depth) {
+    GiNaC::exmap repl;
+    const ex P = c.to_polynomial(repl).expand();
+    for (std::size_t i : all) {
+      ex u;  // the symbol standing for f(args)
+      for (const auto& [s, v] : repl)
+        if (v.is_equal(us_[i].call)) u = s;
+      if (u.is_zero() || !GiNaC::is_a<symbol>(u)) continue;
+      const int k = P.degree(u);
+      if (k < 1) continue;
+      const ex A = P.coeff(u, k), B = P.coeff(u, 0);
+      if (!(P - A * GiNaC::pow(u, k) - B).expand().is_zero()) continue;
+      const ex a = A.subs(repl, GiNaC::subs_options::no_pattern), b = B.subs(repl, GiNaC::subs_options::no_pattern);
+      if (expr::vanishes(a)) continue;
+      const ex base = GiNaC::normal(-b / a);
+      if (has_derivative(base)) continue;
+      std::vector<int> signs{1};
+      if (k % 2 == 0 && !base.is_zero()) signs.push_back(-1);
+      std::string failed;
+      for (int sign : signs) {
+        const ex value = base.is_zero() ? ex(0) : GiNaC::normal(sign * GiNaC::pow(base, GiNaC::numeric(1, k)));
+        State s = st;
+        s.values.push_back({i, value});
+        s.steps.push_back(fmt::format("{} = {} (from {} = 0)", us_[i].name, show(value), show(c)));
+        if (auto r = run(std::move(s), rest, depth + 1)) return r;
+        failed = failure_;
+      }
+      failure_ = fmt::format("{} = 0 solved for {}: {}", show(c), us_[i].name, failed);
+      return std::nullopt;
+    }
+    failure_ = fmt::format("the algebraic condition {} = 0 is not of the form A f^k + B in any unknown f", show(c));
+    return std::nullopt;
+  }
+
+  // The conditions `mine` on unknown i alone: its PDE, a one-constant family.
+  std::optional<State> ode(State st, std::size_t i, const std::vector<ex>& mine, const std::vector<ex>& others,
+                           int depth) {
+    const Unknown& f = us_[i];
+    const symbol u(f.name);
+    Pdes p = one_unknown_pdes(mine, f, u, m_.coordinates);
+    if (!p.reason.empty()) {
+      failure_ = p.reason;
+      return std::nullopt;
+    }
+    std::vector<const matching::Pde*> ptrs;
+    for (const auto& e : p.pdes) ptrs.push_back(&e);
+    std::vector<pfaffian::System> none;
+    Solved ks = solve_one(ptrs, deadline_, none, m_.parameter_values);
+    if (ks.timed_out) throw Timeout();
+    const auto form = family_form(ks, u);
+    if (!form) {
+      failure_ = "no first integral of the kinetic-energy PDE of " + f.name + " is of the form A " + f.name +
+                 "^k + B";
+      return std::nullopt;
+    }
+    const std::size_t n_int = std::count_if(st.constants.begin(), st.constants.end(),
+                                            [](const Constant& k) { return k.role.rfind("integration", 0) == 0; });
+    Constant C = constant(n_int == 0 ? "C" : "C" + std::to_string(n_int + 1), "integration constant of " + f.name);
+    std::vector<int> signs{1};
+    if (form->power % 2 == 0) signs.push_back(-1);
+    std::string failed;
+    for (int sign : signs) {
+      const ex value = family_value(*form, C.symbol, sign);
+      State s = st;
+      s.values.push_back({i, value});
+      s.constants.push_back(C);
+      s.pdes.push_back(ks);
+      s.steps.push_back(fmt::format("{} from its kinetic-energy {}: first integral {}, {} = {} ({} constant)", f.name,
+                                    f.args.size() == 1 ? "ODE" : "PDE",
+                                    ks.invariants.empty() ? show(u - value) : show(ks.invariants.front().value),
+                                    f.name, show(value), C.symbol.get_name()));
+      if (auto r = run(std::move(s), others, depth + 1)) return r;
+      failed = failure_;
+    }
+    failure_ = failed;
+    return std::nullopt;
+  }
+
+  // Every condition holds; the unknowns no condition reached are free. M_d must be nonsingular
+  // and (x* given) positive definite at x* for some value of the constants.
+  std::optional<State> finish(State st) {
+    for (std::size_t i = 0; i < us_.size(); ++i)
+      if (!known(st, i)) st = make_free(std::move(st), i, "in no kinetic-energy condition");
+    GiNaC::matrix Md(m_.M_d.rows(), m_.M_d.cols());
+    for (unsigned a = 0; a < Md.rows(); ++a)
+      for (unsigned b = 0; b < Md.cols(); ++b) Md(a, b) = GiNaC::normal(apply(st, m_.M_d(a, b)));
+    if (expr::vanishes(Md.determinant())) {
+      failure_ = "M_d is singular";
+      return std::nullopt;
+    }
+    if (!written(st, Md)) return std::nullopt;
+    const GiNaC::matrix row = matching::left_annihilator(m_.G).mul(m_.Md_Minv);
+    st.pe_terms = 0;
+    for (unsigned a = 0; a < row.rows(); ++a)
+      for (unsigned b = 0; b < row.cols(); ++b)
+        if (!expr::vanishes(apply(st, row(a, b)))) ++st.pe_terms;
+    return st;
+  }
+
+  // The first values of the free constants (the spec's where it gives them) for which M_d(q*)
+  // is positive definite (nonsingular without x*): where the design search starts.
+  bool written(State& st, const GiNaC::matrix& Md) {
+    static const int kTry[] = {1, 2, 10, 100, -1, -2, -10, -100, 0};
+    GiNaC::exmap point = m_.parameter_values;
+    for (const auto& [x, v] : m_.equilibrium) point[x] = v.subs(m_.parameter_values);
+    std::vector<std::size_t> open;
+    for (std::size_t k = 0; k < st.constants.size(); ++k) {
+      if (st.constants[k].value) point[st.constants[k].symbol] = *st.constants[k].value;
+      else open.push_back(k);
+    }
+    std::vector<std::size_t> idx(open.size(), 0);
+    const std::size_t nt = std::size(kTry);
+    for (std::size_t tries = 0; tries < 4096; ++tries) {
+      GiNaC::exmap at = point;
+      for (std::size_t j = 0; j < open.size(); ++j) {
+        const Constant& k = st.constants[open[j]];
+        GiNaC::numeric v = kTry[idx[j]];
+        if (k.box) v = k.box->first + (k.box->second - k.box->first) * GiNaC::numeric(static_cast<int>(idx[j]) + 1, nt + 1);
+        at[k.symbol] = v;
+      }
+      if (admissible(Md, at)) {
+        for (auto& k : st.constants) k.written = GiNaC::ex_to<GiNaC::numeric>(at[k.symbol]);
+        return true;
+      }
+      std::size_t j = 0;  // the next combination, the first constant fastest
+      while (j < idx.size() && ++idx[j] == nt) idx[j++] = 0;
+      if (j == idx.size()) break;
+    }
+    failure_ = m_.equilibrium.empty() ? "M_d is singular for every value of the constants tried"
+                                      : "M_d(q*) is not positive definite for any value of the constants tried";
+    return false;
+  }
+
+  bool admissible(const GiNaC::matrix& Md, const GiNaC::exmap& at) const {
+    std::vector<std::vector<double>> a(Md.rows(), std::vector<double>(Md.cols()));
+    for (unsigned i = 0; i < Md.rows(); ++i)
+      for (unsigned j = 0; j < Md.cols(); ++j) {
+        std::optional<double> v;
+        expr::cas_attempt([&] { v = expr::evaluate(Md(i, j), at); }, [&](const std::exception&) {});
+        if (!v || !std::isfinite(*v)) return false;
+        a[i][j] = *v;
+      }
+    if (m_.equilibrium.empty()) {
+      double d = Md.rows() == 2 ? a[0][0] * a[1][1] - a[0][1] * a[1][0] : 1;
+      return std::abs(d) > 1e-12;
+    }
+    return model::min_eigenvalue(a) > 1e-9;
+  }
+
+  const std::vector<Unknown>& us_;
+  const model::Model& m_;
+  expr::SymbolTable& table_;
+  const Deadline& deadline_;
+  ex md_det_;
+  std::string failure_;
+};
+
+}  // namespace
+
+ex essential_part(const ex& c, const ex& det) {
+  GiNaC::exmap repl;
+  ex P = c.to_polynomial(repl).expand();
+  std::vector<symbol> values, derivatives;  // temporary symbols standing for f(...), D[k](f)(...)
+  for (const auto& [s, v] : repl) {
+    if (expr::unknown_function_calls(v).empty()) continue;
+    (GiNaC::is_a<GiNaC::fderivative>(v) ? derivatives : values).push_back(GiNaC::ex_to<symbol>(s));
+  }
+  if (values.empty() && derivatives.empty()) return c;
+  std::vector<symbol> unknowns = values;
+  unknowns.insert(unknowns.end(), derivatives.begin(), derivatives.end());
+  auto has_unknown = [&](const ex& e) {
+    for (const auto& u : unknowns)
+      if (e.has(u)) return true;
+    return false;
+  };
+  // The content: the gcd of the coefficients of the monomials in the unknowns, smallest
+  // first (their gcd is small quickly, and then cheap).
+  auto without_content = [&](const ex& Q) {
+    GiNaC::exmap coeffs;
+    const ex terms = GiNaC::is_a<GiNaC::add>(Q) ? Q : GiNaC::lst{Q};
+    for (std::size_t i = 0; i < terms.nops(); ++i) {
+      const ex t = terms.op(i);
+      ex mono = 1, rest = 1;
+      const ex factors = GiNaC::is_a<GiNaC::mul>(t) ? t : GiNaC::lst{t};
+      for (std::size_t j = 0; j < factors.nops(); ++j) (has_unknown(factors.op(j)) ? mono : rest) *= factors.op(j);
+      coeffs[mono] += rest;
+    }
+    std::vector<ex> cs;
+    for (const auto& [m, k] : coeffs)
+      if (!k.is_zero()) cs.push_back(k);
+    std::sort(cs.begin(), cs.end(), [](const ex& a, const ex& b) { return expr::tree_size(a) < expr::tree_size(b); });
+    ex g = 0;
+    for (const auto& k : cs) {
+      g = g.is_zero() ? k : GiNaC::gcd(g, k);
+      if (GiNaC::is_a<GiNaC::numeric>(g)) return Q;
+    }
+    ex q;
+    return !g.is_zero() && GiNaC::divide(Q, g, q) ? q.expand() : Q;
+  };
+  // Powers of det(M_d)'s part that carries the unknowns, then the content.
+  const ex D = without_content(det.to_polynomial(repl).expand());
+  ex q;
+  if (has_unknown(D) && GiNaC::is_a<GiNaC::add>(D))
+    for (int k = 0; k < 16 && GiNaC::divide(P, D, q); ++k) P = q.expand();
+  P = without_content(P);
+  if (!linear_in(P, derivatives)) {
+    const ex f = GiNaC::factor(P);
+    ex keep = 1;
+    const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
+    for (std::size_t i = 0; i < fs.nops(); ++i) {
+      const ex b = GiNaC::is_a<GiNaC::power>(fs.op(i)) ? fs.op(i).op(0) : fs.op(i);
+      if (has_unknown(b)) keep *= b;
+    }
+    P = keep;
+  }
+  return P.subs(repl, GiNaC::subs_options::no_pattern).expand();
+}
+
+GiNaC::exmap substitution(const Unknown& f, const ex& value) {
+  GiNaC::exmap sub;
+  sub[f.call] = value;
+  const auto& fn = GiNaC::ex_to<GiNaC::function>(f.call);
+  for (std::size_t k = 0; k < f.args.size(); ++k) {
+    GiNaC::paramset ps{static_cast<unsigned>(k)};
+    sub[GiNaC::fderivative(fn.get_serial(), ps, GiNaC::exvector(f.call.begin(), f.call.end()))] =
+        value.diff(f.args[k]);
+  }
+  return sub;
+}
+
+Pdes one_unknown_pdes(const std::vector<ex>& conditions, const Unknown& f, const symbol& u,
+                      const std::vector<symbol>& coordinates) {
+  Pdes out;
+  std::vector<symbol> d;
+  for (std::size_t k = 0; k < f.args.size(); ++k) d.emplace_back("d" + std::to_string(k));
+  auto fail = [&](std::string why) {
+    if (out.reason.empty()) out.reason = std::move(why);
+  };
+  for (const auto& c : conditions) {
+    auto cs = to_symbols(c, f.call, u, d);
+    if (!cs) {
+      fail("the kinetic-energy conditions are not first order in " + f.name);
+      break;
+    }
+    matching::Pde p;
+    p.unknown = u;
+    p.variables = f.args;
+    GiNaC::exmap dzero;
+    for (const auto& di : d) dzero[di] = 0;
+    for (const auto& di : d) {
+      const ex P = GiNaC::normal(cs->diff(di));
+      for (const auto& dj : d)
+        if (P.has(dj)) fail("the kinetic-energy conditions are not linear in the derivatives of " + f.name);
+      p.coefficients.push_back(P);
+    }
+    p.rhs = GiNaC::normal(-cs->subs(dzero));
+    for (const auto& q : coordinates)
+      if (std::find(f.args.begin(), f.args.end(), q) == f.args.end())
+        for (const auto& e : p.coefficients)
+          if (e.has(q) || p.rhs.has(q))
+            fail("the conditions depend on " + q.get_name() + ", which " + f.name + " does not take as an argument");
+    if (std::all_of(p.coefficients.begin(), p.coefficients.end(), [](const ex& e) { return e.is_zero(); }))
+      fail("a kinetic-energy condition is algebraic in " + f.name);
+    p.origin = "kinetic-energy matching (J_2 eliminated)";
+    out.pdes.push_back(p);
+  }
+  if (!out.reason.empty()) out.pdes.clear();
+  return out;
+}
+
+std::optional<FamilyForm> family_form(const Solved& s, const symbol& u) {
+  // An invariant linear in u first (the classical case), then A u^k + B (k = 2, 3, 4).
+  for (int k = 1; k <= 4; ++k)
+    for (const auto& inv : s.invariants) {
+      if (!inv.value.has(u)) continue;
+      const ex A = GiNaC::normal(inv.value.diff(u) / (k * GiNaC::pow(u, k - 1)));
+      if (A.has(u) || A.is_zero()) continue;
+      const ex B = GiNaC::normal(inv.value - A * GiNaC::pow(u, k));
+      if (B.has(u)) continue;
+      return FamilyForm{A, B, k};
+    }
+  // A linear PDE (the conditions free of f itself): f = Phi(invariants) + particular.
+  if (!s.implicit && !s.multiplier && s.particular) return FamilyForm{1, -*s.particular, 1};
+  return std::nullopt;
+}
+
+ex family_value(const FamilyForm& f, const ex& C, int sign) {
+  const ex base = GiNaC::normal((C - f.B) / f.A);
+  return f.power == 1 ? base : sign * GiNaC::pow(base, GiNaC::numeric(1, f.power));
+}
+
+System solve_system(const std::vector<ex>& conditions, const std::vector<Unknown>& unknowns, const model::Model& m,
+                    expr::SymbolTable& table, const Deadline& deadline) {
+  System out;
+  Solver solver(unknowns, m, table, deadline);
+  solver.set_det(m.M_d.determinant());
+  auto st = solver.run(State{}, conditions, 0);
+  if (!st) {
+    out.reason = solver.failure();
+    return out;
+  }
+  // Every value in the constants and q alone, and each condition verified by substitution.
+  for (std::size_t i = 0; i < unknowns.size(); ++i)
+    for (const auto& [j, v] : st->values)
+      if (j == i) {
+        const ex value = GiNaC::normal(solver.apply(*st, v));
+        out.values.push_back({unknowns[i].name, value});
+        const GiNaC::exmap s = substitution(unknowns[i], value);
+        out.substitution.insert(s.begin(), s.end());
+      }
+  for (const auto& c : conditions)
+    if (!expr::vanishes(c.subs(out.substitution, GiNaC::subs_options::no_pattern))) {
+      out.reason = "the solved M_d does not satisfy the kinetic-energy condition " + expr::print(c) + " = 0";
+      return out;
+    }
+  out.solved = true;
+  out.constants = std::move(st->constants);
+  out.free = std::move(st->free);
+  out.steps = std::move(st->steps);
+  out.pdes = std::move(st->pdes);
+  return out;
+}
+
+}  // namespace idapbc::solution::ke
