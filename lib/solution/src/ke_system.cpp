@@ -114,6 +114,7 @@ struct State {
   std::vector<std::string> free, steps;
   std::vector<Solved> pdes;
   std::size_t pe_terms = 0;  // nonzero entries of G_perp M_d M^-1 (the potential-energy PDE's)
+  int integrations = 0;      // integration constants so far (C, C2, ...)
 };
 
 class Solver {
@@ -319,9 +320,8 @@ class Solver {
                  "^k + B";
       return std::nullopt;
     }
-    const std::size_t n_int = std::count_if(st.constants.begin(), st.constants.end(),
-                                            [](const Constant& k) { return k.role.rfind("integration", 0) == 0; });
-    Constant C = constant(n_int == 0 ? "C" : "C" + std::to_string(n_int + 1), "integration constant of " + f.name);
+    Constant C = constant(st.integrations == 0 ? "C" : "C" + std::to_string(st.integrations + 1),
+                          "integration constant of " + f.name);
     std::vector<int> signs{1};
     if (form->power % 2 == 0) signs.push_back(-1);
     std::string failed;
@@ -330,6 +330,7 @@ class Solver {
       State s = st;
       s.values.push_back({i, value});
       s.constants.push_back(C);
+      ++s.integrations;
       s.pdes.push_back(ks);
       s.steps.push_back(fmt::format("{} from its kinetic-energy {}: first integral {}, {} = {} ({} constant)", f.name,
                                     f.args.size() == 1 ? "ODE" : "PDE",
@@ -369,6 +370,9 @@ class Solver {
     static const int kTry[] = {1, 2, 10, 100, -1, -2, -10, -100, 0};
     GiNaC::exmap point = m_.parameter_values;
     for (const auto& [x, v] : m_.equilibrium) point[x] = v.subs(m_.parameter_values);
+    if (m_.equilibrium.empty())  // a fixed generic point, where only nonsingularity is asked
+      for (std::size_t i = 0; i < m_.coordinates.size(); ++i)
+        point[m_.coordinates[i]] = GiNaC::numeric(static_cast<int>(3 + 2 * i), 10);
     std::vector<std::size_t> open;
     for (std::size_t k = 0; k < st.constants.size(); ++k) {
       if (st.constants[k].value) point[st.constants[k].symbol] = *st.constants[k].value;
@@ -406,9 +410,11 @@ class Solver {
         if (!v || !std::isfinite(*v)) return false;
         a[i][j] = *v;
       }
-    if (m_.equilibrium.empty()) {
-      double d = Md.rows() == 2 ? a[0][0] * a[1][1] - a[0][1] * a[1][0] : 1;
-      return std::abs(d) > 1e-12;
+    if (m_.equilibrium.empty()) {  // nonsingular at the generic point `at`
+      GiNaC::matrix A(Md.rows(), Md.cols());
+      for (unsigned i = 0; i < Md.rows(); ++i)
+        for (unsigned j = 0; j < Md.cols(); ++j) A(i, j) = a[i][j];
+      return std::abs(GiNaC::ex_to<GiNaC::numeric>(A.determinant().evalf()).to_double()) > 1e-12;
     }
     return model::min_eigenvalue(a) > 1e-9;
   }

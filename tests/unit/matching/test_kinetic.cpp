@@ -621,3 +621,23 @@ TEST(Kinetic, InstancesReportTheirOwnMd) {
 }
 
 }  // namespace
+
+// Without x*, the constants need only make M_d nonsingular (checked at a generic point, since
+// M_d depends on q): the ball-and-beam family is found without an equilibrium too.
+TEST(Kinetic, SeveralUnknownsWithoutEquilibriumNeedOnlyNonsingular) {
+  auto s = solve(R"Y(name: t
+parameters: {L: 1, g: 9.81, k: 1}
+unknowns: {m11: [q1], m22: [q1]}
+mechanical:
+  q: [q1, q2]
+  M: [[1, 0], [0, "L^2 + q1^2"]]
+  V: "g*q1*sin(q2)"
+  G: [[0], [1]]
+design:
+  M_d: [["m11(q1)", "k*(L^2 + q1^2)"], ["k*(L^2 + q1^2)", "m22(q1)"]]
+)Y");
+  ASSERT_TRUE(s.kinetic);
+  EXPECT_EQ(s.kinetic->status, Status::solved) << s.kinetic->reason;
+  EXPECT_TRUE(s.kinetic->verified);
+  EXPECT_FALSE(s.kinetic->M_d_positive);  // not asked without x*
+}
