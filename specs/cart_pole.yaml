@@ -11,8 +11,8 @@ source: "Acosta, Ortega, Astolfi, Mahindrakar, IEEE TAC 50(12), 2005"
 parameters:
   b: 0.5
   m3: 1
-  k0: -1
-  k1: 3
+  k0: -0.1
+  k1: 0.2
 assume:
   positive: [b, m3]
 unknowns:

@@ -210,12 +210,23 @@ std::vector<std::string> Displays::lines(const std::vector<Piece>& ps, double fi
   return out;
 }
 
+// Lines of one display kept in a split (which cannot break across pages): about half a page.
+constexpr std::size_t kSplitLines = 24;
+
 std::string Displays::display(const std::vector<Piece>& ps, bool numbered) {
   const auto ls = lines(ps, 0);
   const std::string env = numbered ? "equation" : "equation*";
   std::string s = "\\begin{" + env + "}\n";
   if (ls.size() == 1) {
     s += "  " + ls[0] + "\n";
+  } else if (ls.size() > kSplitLines) {
+    // Longer than a page can hold: split cannot break across pages, align can (the
+    // preamble's \allowdisplaybreaks), numbered once, on its last line.
+    const std::string al = numbered ? "align" : "align*";
+    std::string a = "\\begin{" + al + "}\n";
+    for (std::size_t i = 0; i < ls.size(); ++i)
+      a += (i == 0 ? "  &" : "  &\\quad ") + ls[i] + (i + 1 < ls.size() ? (numbered ? " \\notag \\\\\n" : " \\\\\n") : "\n");
+    return a + "\\end{" + al + "}\n";
   } else {
     s += "\\begin{split}\n";
     for (std::size_t i = 0; i < ls.size(); ++i)

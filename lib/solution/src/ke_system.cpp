@@ -571,11 +571,15 @@ System solve_system(const std::vector<ex>& conditions, const std::vector<Unknown
     out.reason = solver.failure();
     return out;
   }
-  // Every value in the constants and q alone, and each condition verified by substitution.
+  // Every value in the constants and q alone, a constant the spec fixes at its value (as a
+  // one-unknown family's is), and each condition verified by substitution.
+  GiNaC::exmap fixed;
+  for (const auto& c : st->constants)
+    if (c.value) fixed[c.symbol] = *c.value;
   for (std::size_t i = 0; i < unknowns.size(); ++i)
     for (const auto& [j, v] : st->values)
       if (j == i) {
-        const ex value = GiNaC::normal(solver.apply(*st, v));
+        const ex value = GiNaC::normal(solver.apply(*st, v).subs(fixed, GiNaC::subs_options::no_pattern));
         out.values.push_back({unknowns[i].name, value});
         const GiNaC::exmap s = substitution(unknowns[i], value);
         out.substitution.insert(s.begin(), s.end());
