@@ -11,6 +11,7 @@
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/gave_up.hpp"
 #include "idapbc/expr/print.hpp"
+#include "idapbc/integrals/quadrature.hpp"
 #include "idapbc/matching/matching.hpp"
 
 namespace idapbc::solution::ke {
@@ -106,6 +107,23 @@ std::vector<ex> unknown_factors(const ex& e) {
   if (out.empty()) out.push_back(e);
   std::sort(out.begin(), out.end(), simpler);
   return out;
+}
+
+// A linear first-order ODE P u' = alpha u + beta (P, alpha, beta free of u): with the integrating
+// factor mu = exp(-int alpha/P), (u mu)' = mu beta/P, so mu u - int mu beta/P is a first integral,
+// the form A u + B with A = mu. Nullopt when a quadrature fails.
+std::optional<FamilyForm> linear_ode(const matching::Pde& pde, const symbol& u) {
+  const ex P = pde.coefficients.front();
+  const ex alpha = GiNaC::normal(pde.rhs.diff(u));
+  const ex beta = GiNaC::normal(pde.rhs - alpha * u);
+  if (P.has(u) || alpha.has(u) || beta.has(u) || P.is_zero()) return std::nullopt;
+  const symbol& x = pde.variables.front();
+  const auto I = integrals::integrate(GiNaC::normal(-alpha / P), x);
+  if (!I) return std::nullopt;
+  const ex mu = GiNaC::normal(expr::exp_to_power(expr::exp_of(*I)));
+  const auto J = integrals::integrate(GiNaC::normal(mu * beta / P), x);
+  if (!J) return std::nullopt;
+  return FamilyForm{mu, GiNaC::normal(-*J), 1};
 }
 
 struct State {
@@ -314,7 +332,8 @@ class Solver {
     std::vector<pfaffian::System> none;
     Solved ks = solve_one(ptrs, deadline_, none, m_.parameter_values);
     if (ks.timed_out) throw Timeout();
-    const auto form = family_form(ks, u);
+    auto form = family_form(ks, u);
+    if (!form && p.pdes.size() == 1 && f.args.size() == 1) form = linear_ode(p.pdes.front(), u);
     if (!form) {
       failure_ = "no first integral of the kinetic-energy PDE of " + f.name + " is of the form A " + f.name +
                  "^k + B";

@@ -641,3 +641,37 @@ design:
   EXPECT_TRUE(s.kinetic->verified);
   EXPECT_FALSE(s.kinetic->M_d_positive);  // not asked without x*
 }
+
+// The cart-pole's KE condition with M_d12 = k1 cos(q1) chosen: a product whose usable case is a
+// linear first-order ODE in m11, solved with its integrating factor (m11 = k1/b + C' (m3 -
+// b^2 cos^2)); checked against the ODE itself, and the other case recorded as not taken.
+TEST(Kinetic, LinearOdeSolvedWithItsIntegratingFactor) {
+  auto s = solve(R"Y(name: t
+parameters: {b: 0.5, m3: 1, k1: 0.2}
+unknowns: {m11: [q1], m22: [q1]}
+mechanical:
+  q: [q1, q2]
+  M: [[1, "b*cos(q1)"], ["b*cos(q1)", m3]]
+  V: "cos(q1)"
+  G: [[0], [1]]
+design:
+  M_d: [["m11(q1)", "k1*cos(q1)"], ["k1*cos(q1)", "m22(q1)"]]
+  equilibrium: {q1: 0, q2: 0}
+)Y");
+  ASSERT_TRUE(s.kinetic);
+  const auto& k = *s.kinetic;
+  EXPECT_EQ(k.status, Status::solved) << k.reason;
+  EXPECT_TRUE(k.verified);
+  const auto& m = s.pfaffian.matching.model;
+  const GiNaC::symbol q1 = GiNaC::ex_to<GiNaC::symbol>(sym_of(m, "q1"));
+  const GiNaC::ex b = sym_of(m, "b"), m3 = sym_of(m, "m3"), k1 = sym_of(m, "k1");
+  ASSERT_FALSE(k.functions.empty());
+  const GiNaC::ex m11 = k.functions[0].second;
+  const GiNaC::ex c = GiNaC::cos(q1), sn = GiNaC::sin(q1);
+  // (b^2 c^2 - m3) m11' + 2 b^2 c s m11 - 2 b k1 c s = 0, and m11 is not constant.
+  EXPECT_TRUE(expr::vanishes((b * b * c * c - m3) * m11.diff(q1) + 2 * b * b * c * sn * m11 - 2 * b * k1 * c * sn));
+  EXPECT_FALSE(expr::vanishes(m11.diff(q1)));
+  bool other = false;
+  for (const auto& st : k.steps) other = other || st.find("admissible, not taken") != std::string::npos;
+  EXPECT_TRUE(other);
+}
