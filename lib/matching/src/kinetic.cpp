@@ -5,6 +5,7 @@
 #include <array>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/zero_rows.hpp"
 #include "idapbc/matching/matching.hpp"
 
 namespace idapbc::matching {
@@ -246,16 +247,20 @@ bool kinetic_holds(const Kinetic& k, const GiNaC::exmap& substitution, const GiN
   // free of p~ (E~ is a quadratic form) and much cheaper to normalize.
   GiNaC::exmap pzero;
   for (const auto& s : p) pzero[s] = 0;
+  std::vector<ex> pieces;
   for (unsigned r = 0; r < k.E.rows(); ++r) {
     const ex e = k.E(r, 0).subs(substitution, GiNaC::subs_options::no_pattern) + E2(r, 0);
-    if (!expr::vanishes(e.subs(pzero, GiNaC::subs_options::no_pattern))) return false;
+    pieces.push_back(e.subs(pzero, GiNaC::subs_options::no_pattern));
     for (std::size_t a = 0; a < p.size(); ++a) {
       const ex da = e.diff(p[a]);
-      if (!expr::vanishes(da.subs(pzero, GiNaC::subs_options::no_pattern))) return false;
-      for (std::size_t b = a; b < p.size(); ++b)
-        if (!expr::vanishes(da.diff(p[b]))) return false;
+      pieces.push_back(da.subs(pzero, GiNaC::subs_options::no_pattern));
+      for (std::size_t b = a; b < p.size(); ++b) pieces.push_back(da.diff(p[b]));
     }
   }
+  // All at once, with zero_evidence's strength for the small pieces and the numeric test for
+  // large ones (whose normal form with trigonometric terms can take seconds).
+  for (const auto& ev : expr::rows_zero_evidence(pieces, 2000, true))
+    if (!ev) return false;
   return true;
 }
 
