@@ -115,6 +115,17 @@ Search search(const Landscape& l, const std::vector<Range>& box, const Deadline&
   for (std::size_t i = 0; i < d; ++i) {
     values[i] = decimal(t[i], 12);
     if (fixed(i)) continue;
+    // A floating residue of the search next to 0 (|t| below 1e-9 of the box): 0 itself.
+    if (std::abs(t[i]) < 1e-9 * (box[i].hi - box[i].lo) && box[i].lo <= 0 && 0 <= box[i].hi) {
+      std::vector<double> u = t;
+      u[i] = 0;
+      const auto sc = eval(u);
+      if (sc.feasible() && sc.margin >= 0.9 * best.score.margin) {
+        values[i] = 0;
+        t = u;
+        continue;
+      }
+    }
     for (int digits = 1; digits <= 12; ++digits) {
       GiNaC::numeric r = decimal(best.t[i], digits);
       const double rv = r.to_double();

@@ -156,13 +156,13 @@ void system_stage(KineticStage& out, const std::vector<ke::Unknown>& unknowns, c
     }
     declared->value = c.written;
     m0.parameter_values[c.symbol] = c.written;
-    // The box: [-10, 10], widened to ten times the first admissible value.
-    const GiNaC::numeric w = std::max(GiNaC::numeric(10), 10 * GiNaC::abs(c.written));
+    // The box: ten times the first admissible value either side ([-10, 10] for 0).
+    const GiNaC::numeric w = c.written.is_zero() ? GiNaC::numeric(10) : 10 * GiNaC::abs(c.written);
     if (!c.box) m0.spec.tune.push_back(spec::Tuned{c.symbol, -w, w, {}});
     tuned.push_back(c.symbol.get_name());
   }
   if (!tuned.empty())
-    kin.choice = fmt::format("{} chosen by the design search (each in [-10, 10], or ten times its first admissible value, unless the spec "
+    kin.choice = fmt::format("{} chosen by the design search (each within ten times its first admissible value, unless the spec "
                              "names it); "
                              "first admissible values {}",
                              fmt::join(tuned, ", "), [&] {
