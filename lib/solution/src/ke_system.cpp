@@ -239,15 +239,27 @@ class Solver {
     if (with_d.empty()) return algebraic(std::move(st), c, all, rest, depth);
     // Derivatives: the first unknown with one is solved for, the others in c are left free.
     const std::size_t target = with_d.front();
+    State s = st;
     for (std::size_t i : all)
-      if (i != target) st = make_free(std::move(st), i, fmt::format("left free by {} = 0", show(c)));
-    std::vector<ex> mine{GiNaC::normal(apply(st, c)).numer()}, others;
+      if (i != target) s = make_free(std::move(s), i, fmt::format("left free by {} = 0", show(c)));
+    std::vector<ex> mine{GiNaC::normal(apply(s, c)).numer()}, others;
     for (const auto& r : rest) {
-      const ex e = GiNaC::normal(apply(st, r)).numer();
+      const ex e = GiNaC::normal(apply(s, r)).numer();
       const auto occ = occurring(e, us_).first;
       (occ.size() == 1 && occ.front() == target ? mine : others).push_back(e);
     }
-    return ode(std::move(st), target, mine, others, depth);
+    if (auto r = ode(std::move(s), target, mine, others, depth)) return r;
+    // Else, when some unknowns of c occur without derivatives: those with derivatives left free
+    // instead, and c solved algebraically for the others.
+    if (with_d.size() == all.size()) return std::nullopt;
+    const std::string ode_failure = failure_;
+    for (std::size_t i : with_d)
+      st = make_free(std::move(st), i, fmt::format("left free by {} = 0 (its ODE: {})", show(c), ode_failure));
+    std::vector<ex> cs{c};
+    cs.insert(cs.end(), rest.begin(), rest.end());
+    if (auto r = run(std::move(st), cs, depth + 1)) return r;
+    failure_ = ode_failure + "; with it left free: " + failure_;
+    return std::nullopt;
   }
 
   std::string failure() const { return failure_; }
@@ -386,7 +398,8 @@ class Solver {
   // The first values of the free constants (the spec's where it gives them) for which M_d(q*)
   // is positive definite (nonsingular without x*): where the design search starts.
   bool written(State& st, const GiNaC::matrix& Md) {
-    static const int kTry[] = {1, 2, 10, 100, -1, -2, -10, -100, 0};
+    static const GiNaC::numeric kTry[] = {1, 2, 10, 100, GiNaC::numeric(1, 10), GiNaC::numeric(1, 100),
+                                          -1, -2, -10, -100, GiNaC::numeric(-1, 10), GiNaC::numeric(-1, 100), 0};
     GiNaC::exmap point = m_.parameter_values;
     for (const auto& [x, v] : m_.equilibrium) point[x] = v.subs(m_.parameter_values);
     if (m_.equilibrium.empty())  // a fixed generic point, where only nonsingularity is asked
