@@ -675,3 +675,28 @@ design:
   for (const auto& st : k.steps) other = other || st.find("admissible, not taken") != std::string::npos;
   EXPECT_TRUE(other);
 }
+
+// The fallback: the condition's ODE in m22 (an Abel-type equation) is not solved, so m22 is left
+// free instead and the condition, then algebraic in m12, is solved for it (case split). Its
+// M_d(q*) > 0 needs a small m22_0 (about 0.01): the constants' trial values reach it.
+TEST(Kinetic, UnsolvedOdeFallsBackToAlgebraicInTheOthers) {
+  auto s = solve(R"Y(name: t
+parameters: {a1: 0.0033, a2: 0.0038, a3: 0.0011, a4: 0.0036, g: 9.81, k: 0.001}
+unknowns: {m12: [q2], m22: [q2]}
+mechanical:
+  q: [q1, q2]
+  M: [["a1 + a2*sin(q2)^2", "a3*cos(q2)"], ["a3*cos(q2)", a2]]
+  V: "a4*g*cos(q2)"
+  G: [[1], [0]]
+design:
+  M_d: [[k, "m12(q2)"], ["m12(q2)", "m22(q2)"]]
+  equilibrium: {q1: 0, q2: 0}
+)Y");
+  ASSERT_TRUE(s.kinetic);
+  const auto& k = *s.kinetic;
+  EXPECT_EQ(k.status, Status::solved) << k.reason;
+  EXPECT_TRUE(k.verified);
+  EXPECT_EQ(k.free, std::vector<std::string>{"m22"});
+  ASSERT_TRUE(k.M_d_positive);
+  EXPECT_TRUE(*k.M_d_positive);
+}
