@@ -5,6 +5,7 @@ JSON validity, and LaTeX that pdflatex compiles.
 Usage: test_cli.py --idapbc BIN --specs DIR
 """
 import argparse
+import glob
 import json
 import os
 import re
@@ -239,6 +240,29 @@ class Cli(unittest.TestCase):
             self.assertEqual(p.returncode, 2)
             self.assertEqual(p.stderr.strip(), "idapbc: error[usage]: batch: no spec files "
                                                "(*.yaml, *.yml, *.json) found")
+
+    # Issue 14: every shipped total-energy-shaping design (M_d with several unknown entries) is
+    # assigned and its closed loop converges from the default perturbation of x*.
+    def test_total_energy_shaping_designs_converge(self):
+        import yaml
+        shipped = []
+        for path in sorted(glob.glob(os.path.join(SPECS, "*.yaml"))):
+            with open(path) as fh:
+                spec = yaml.safe_load(fh)
+            if "mechanical" in spec and len(spec.get("unknowns", {})) >= 2:
+                shipped.append(path)
+        self.assertGreaterEqual(len(shipped), 4, shipped)  # ball-beam, cart-pole, PVTOL, Furuta
+        for path in shipped:
+            with tempfile.TemporaryDirectory() as d:
+                p = run("simulate", path, "--format", "json", cwd=d)
+                self.assertEqual(p.returncode, 0, (path, p.stderr))
+                j = json.loads(p.stdout)
+                self.assertTrue(j["equilibrium"]["assignable"], path)
+                self.assertEqual(len(j["kinetic"]["functions"]), len(yaml.safe_load(open(path))["unknowns"]))
+                sim = j["simulation"]
+                self.assertTrue(sim["converged"], path)
+                self.assertTrue(sim["H_d_decreasing"], path)
+                self.assertLess(sim["final_distance"], 1e-3 * sim["initial_distance"], path)
 
     def test_simulate_converges_and_writes_csv_and_svg(self):
         import xml.etree.ElementTree as ET

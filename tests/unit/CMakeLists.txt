@@ -12,9 +12,10 @@ add_executable(unit_tests
   integrals/test_darboux.cpp integrals/test_linear.cpp expr/test_zero_rows.cpp
   solution/test_solution.cpp
   control/test_equilibrium.cpp control/test_definite.cpp control/test_design.cpp control/test_region.cpp
-  emit/test_emit.cpp emit/test_code.cpp emit/test_names.cpp)
+  emit/test_emit.cpp emit/test_code.cpp emit/test_names.cpp emit/test_readable.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                           ${PROJECT_SOURCE_DIR}/lib/control/src)  # control's internal headers
+                           ${PROJECT_SOURCE_DIR}/lib/control/src  # control's and emit's internal headers
+                           ${PROJECT_SOURCE_DIR}/lib/emit/src)
 target_compile_definitions(unit_tests PRIVATE IDAPBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(unit_tests PRIVATE idapbc::pipeline idapbc_cas_shared GTest::gtest_main idapbc_warnings)
 include(GoogleTest)

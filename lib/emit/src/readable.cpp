@@ -17,6 +17,8 @@ namespace idapbc::emit {
 namespace {
 
 using GiNaC::ex;
+using GiNaC::cos_SERIAL;
+using GiNaC::sin_SERIAL;
 
 // A let worth putting back: not a bare number or symbol (a name for a constant is no shorter).
 bool worth_it(const ex& v) { return !GiNaC::is_a<GiNaC::numeric>(v) && !GiNaC::is_a<GiNaC::symbol>(v); }
@@ -97,13 +99,283 @@ void count(const ex& e, std::map<ex, std::size_t, GiNaC::ex_is_less>& seen) {
   for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), seen);
 }
 
+// sin(a)^n (n >= 2) as sin(a)^(n mod 2) (1 - cos(a)^2)^(n div 2) when to_cos, and the same
+// for cos(a)^n otherwise.
+ex pythagorean(const ex& e, bool to_cos);
+
+struct Pythagorean : GiNaC::map_function {
+  bool to_cos;
+  explicit Pythagorean(bool c) : to_cos(c) {}
+  ex operator()(const ex& x) override { return pythagorean(x, to_cos); }
+};
+
+ex pythagorean(const ex& e, bool to_cos) {
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1))) {
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
+    const ex& b = e.op(0);
+    const bool from = to_cos ? is_ex_the_function(b, sin) : is_ex_the_function(b, cos);
+    if (from && n.is_pos_integer() && n >= 2) {
+      const ex other = to_cos ? GiNaC::cos(b.op(0)) : GiNaC::sin(b.op(0));
+      const long k = n.to_long();
+      return GiNaC::pow(b, k % 2) * GiNaC::pow(1 - GiNaC::pow(other, 2), k / 2);
+    }
+  }
+  if (e.nops() == 0) return e;
+  Pythagorean again(to_cos);
+  return e.map(again);
+}
+
+bool has_trig(const ex& e) {
+  if (is_ex_the_function(e, sin) || is_ex_the_function(e, cos)) return true;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (has_trig(e.op(i))) return true;
+  return false;
+}
+
+ex trig_shorter(const ex& e);
+
+bool has_trig_in(const ex& e, const ex& x) {
+  if ((is_ex_the_function(e, sin) || is_ex_the_function(e, cos)) && e.has(x)) return true;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (has_trig_in(e.op(i), x)) return true;
+  return false;
+}
+
+struct TrigShorter : GiNaC::map_function {
+  ex operator()(const ex& x) override { return trig_shorter(x); }
+};
+
+// Bottom up: every sum with sines and cosines in it written with sin^2 = 1 - cos^2 (or
+// cos^2 = 1 - sin^2), expanded and its common factors collected, when that prints shorter.
+ex trig_shorter(const ex& e) {
+  if (e.nops() == 0) return e;
+  TrigShorter again;
+  ex r = e.map(again);
+  if (!GiNaC::is_a<GiNaC::add>(r) || !has_trig(r) || expr::tree_size(r, 800) >= 800) return r;
+  ex best = r;
+  std::size_t length = expr::print(r).size();
+  for (bool to_cos : {true, false}) {
+    auto c = expr::cas_attempt([&] { return GiNaC::collect_common_factors(pythagorean(r, to_cos).expand()); });
+    if (!c) continue;
+    const std::size_t l = expr::print(*c).size();
+    if (l < length) best = *c, length = l;
+  }
+  return best;
+}
+
+void trig_calls(const ex& e, GiNaC::exset& args) {
+  if (is_ex_the_function(e, sin) || is_ex_the_function(e, cos)) args.insert(e.op(0));
+  for (std::size_t i = 0; i < e.nops(); ++i) trig_calls(e.op(i), args);
+}
+
+// p with every s^n (n >= 2) written as s^(n mod 2) (1 - c^2)^(n div 2), expanded.
+ex reduce_squares(const ex& p, const std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>& sc) {
+  if (sc.empty()) return p.expand();
+  ex r = p.expand();
+  for (const auto& [s, c] : sc) {
+    if (!r.has(s)) continue;
+    const int d = r.degree(s);
+    ex out = 0;
+    for (int n = 0; n <= d; ++n) {
+      const ex coeff = r.coeff(s, n);
+      if (coeff.is_zero()) continue;
+      out += coeff * GiNaC::pow(s, n % 2) * GiNaC::pow(1 - GiNaC::pow(c, 2), n / 2);
+    }
+    r = out.expand();
+  }
+  return r;
+}
+
+using SinCos = std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>;
+
+// The terms of `sum` over one common denominator: the product of their denominators' bases,
+// each to its highest power (bases compared after reduce_squares, up to sign; no gcd is
+// computed), then every base that divides the numerator exactly cancelled.
+using FactorCache = std::map<ex, ex, GiNaC::ex_is_less>;
+
+ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases) {
+  std::vector<std::pair<ex, int>> bases;  // base (reduced), highest power
+  struct Term {
+    ex num;
+    std::vector<std::pair<std::size_t, int>> den;
+  };
+  std::vector<Term> terms;
+  const ex x = sum.expand();
+  for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::add>(x) ? x.nops() : 1); ++i) {
+    const ex t = GiNaC::is_a<GiNaC::add>(x) ? x.op(i) : x;
+    Term term{1, {}};
+    for (std::size_t j = 0; j < (GiNaC::is_a<GiNaC::mul>(t) ? t.nops() : 1); ++j) {
+      const ex f = GiNaC::is_a<GiNaC::mul>(t) ? t.op(j) : t;
+      const bool reciprocal = GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
+                              GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_integer() &&
+                              GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative();
+      if (!reciprocal) {
+        term.num *= f;
+        continue;
+      }
+      const int k = -GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_int();
+      const ex reduced = reduce_squares(f.op(0), sc);
+      auto cached = factored_bases.find(reduced);
+      if (cached == factored_bases.end())
+        cached = factored_bases
+                     .emplace(reduced, expr::cas_attempt([&] { return GiNaC::factor(reduced); }).value_or(reduced))
+                     .first;
+      const ex factored = cached->second;
+      for (std::size_t l = 0; l < (GiNaC::is_a<GiNaC::mul>(factored) ? factored.nops() : 1); ++l) {
+        const ex g = GiNaC::is_a<GiNaC::mul>(factored) ? factored.op(l) : factored;
+        ex b = g;
+        int kb = k;
+        if (GiNaC::is_a<GiNaC::power>(g) && GiNaC::is_a<GiNaC::numeric>(g.op(1)) &&
+            GiNaC::ex_to<GiNaC::numeric>(g.op(1)).is_pos_integer())
+          b = g.op(0), kb = k * GiNaC::ex_to<GiNaC::numeric>(g.op(1)).to_int();
+        if (GiNaC::is_a<GiNaC::numeric>(b)) {
+          term.num *= GiNaC::pow(b, -kb);
+          continue;
+        }
+        b = b.expand();
+        std::size_t at = bases.size();
+        for (std::size_t m = 0; m < bases.size() && at == bases.size(); ++m) {
+          if (bases[m].first.is_equal(b)) at = m;
+          else if ((bases[m].first + b).is_zero()) at = m, term.num *= GiNaC::pow(-1, kb);
+        }
+        if (at == bases.size()) bases.emplace_back(b, 0);
+        bases[at].second = std::max(bases[at].second, kb);
+        term.den.emplace_back(at, kb);
+      }
+    }
+    terms.push_back(std::move(term));
+  }
+  ex num = 0;
+  for (const Term& t : terms) {
+    std::vector<int> power(bases.size(), 0);
+    for (const auto& [m, k] : t.den) power[m] += k;
+    ex f = t.num;
+    for (std::size_t m = 0; m < bases.size(); ++m) f *= GiNaC::pow(bases[m].first, bases[m].second - power[m]);
+    num += f;
+  }
+  num = reduce_squares(num, sc);
+  ex den = 1;
+  for (auto& [b, k] : bases) {
+    for (; k > 0; --k) {
+      ex q;
+      const bool divides = expr::cas_attempt([&] { return GiNaC::divide(num, b, q); }).value_or(false);
+      if (!divides) break;
+      num = q;
+    }
+    den *= GiNaC::pow(GiNaC::collect_common_factors(b), k);
+  }
+  return GiNaC::collect_common_factors(num) / den;
+}
+
+// e as one fraction in the sines and cosines of its arguments, numerator and denominator
+// reduced by sin^2 + cos^2 = 1 (at most linear in each sine).
+ex trig_rational(const ex& e, FactorCache& cache) {
+  GiNaC::exset args;
+  trig_calls(e, args);
+  SinCos sc;
+  GiNaC::exmap to, back;
+  for (const ex& a : args) {
+    GiNaC::symbol s, c;
+    sc.emplace_back(s, c);
+    to[GiNaC::sin(a)] = s, to[GiNaC::cos(a)] = c;
+    back[s] = GiNaC::sin(a), back[c] = GiNaC::cos(a);
+  }
+  return common_fraction(e.subs(to, GiNaC::subs_options::no_pattern), sc, cache)
+      .subs(back, GiNaC::subs_options::no_pattern);
+}
+
+// e with every sum that holds a call other than sin and cos (log, atan, ...: what the
+// invariants bring), and every such call, named by a fresh symbol (`named`: value -> symbol).
+ex opaque(const ex& e, GiNaC::exmap& named);
+
+struct Opaque : GiNaC::map_function {
+  GiNaC::exmap& named;
+  explicit Opaque(GiNaC::exmap& n) : named(n) {}
+  ex operator()(const ex& x) override { return opaque(x, named); }
+};
+
+bool is_other_call(const ex& e) {
+  return GiNaC::is_a<GiNaC::function>(e) && !is_ex_the_function(e, sin) && !is_ex_the_function(e, cos);
+}
+
+// A sum with such a call as a term or a factor of a term (2 log(...) + q1, not a sum of which
+// a call is buried deeper).
+bool has_direct_call(const ex& sum) {
+  for (std::size_t i = 0; i < sum.nops(); ++i) {
+    const ex& t = sum.op(i);
+    if (is_other_call(t)) return true;
+    if (GiNaC::is_a<GiNaC::mul>(t))
+      for (std::size_t j = 0; j < t.nops(); ++j)
+        if (is_other_call(t.op(j))) return true;
+  }
+  return false;
+}
+
+ex opaque(const ex& e, GiNaC::exmap& named) {
+  const bool call = is_other_call(e);
+  if (call || (GiNaC::is_a<GiNaC::add>(e) && has_direct_call(e))) {
+    auto it = named.find(e);
+    if (it == named.end()) it = named.emplace(e, GiNaC::symbol()).first;
+    return it->second;
+  }
+  if (e.nops() == 0) return e;
+  Opaque again(named);
+  return e.map(again);
+}
+
+// e collected in the symbols it is a polynomial in (the transcendental sums kept whole, as
+// symbols), each coefficient as one trigonometric fraction (trig_rational).
+ex collected_trig_rational(const ex& e0) {
+  GiNaC::exmap named;
+  const ex e = opaque(e0, named);
+  GiNaC::exmap back;
+  for (const auto& [v, sym] : named) back[sym] = v;
+  GiNaC::exset syms;
+  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it)) syms.insert(*it);
+  GiNaC::lst vars;
+  for (const ex& x : syms)
+    if (e.is_polynomial(x) && !has_trig_in(e, x)) vars.append(x);
+  FactorCache cache;
+  if (vars.nops() == 0) return trig_rational(e, cache).subs(back, GiNaC::subs_options::no_pattern);
+  const ex c = GiNaC::collect(e.expand(), vars, true);
+  const auto is_mono = [&](const ex& f) {
+    for (const ex& v : vars)
+      if (f.is_equal(v) || (GiNaC::is_a<GiNaC::power>(f) && f.op(0).is_equal(v))) return true;
+    return false;
+  };
+  std::map<ex, ex, GiNaC::ex_is_less> groups;  // monomial -> its coefficient
+  for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::add>(c) ? c.nops() : 1); ++i) {
+    const ex t = GiNaC::is_a<GiNaC::add>(c) ? c.op(i) : c;
+    ex mono = 1, coeff = 1;
+    if (GiNaC::is_a<GiNaC::mul>(t)) {
+      for (std::size_t j = 0; j < t.nops(); ++j) (is_mono(t.op(j)) ? mono : coeff) *= t.op(j);
+    } else {
+      (is_mono(t) ? mono : coeff) = t;
+    }
+    groups[mono] += coeff;
+  }
+  ex out = 0;
+  for (const auto& [mono, coeff] : groups) out += mono * trig_rational(coeff, cache);
+  return out.subs(back, GiNaC::subs_options::no_pattern);
+}
+
 }  // namespace
+
+constexpr std::size_t kLong = 1500;
 
 ex shortest(const ex& e) {
   std::vector<ex> forms{e};
-  if (auto r = expr::cas_attempt([&] { return canonical_radicals(e); })) forms.push_back(*r);
+  ex base = e;
+  if (has_trig(e))
+    if (auto t = expr::cas_attempt([&] { return trig_shorter(e); }))
+      if (expr::print(*t).size() < expr::print(e).size()) base = *t, forms.push_back(*t);
+  // Only for long expressions (what a reader cannot take in): it costs normal forms.
+  if (has_trig(e) && expr::print(base).size() > kLong && expr::tree_size(e, 4000) < 4000)
+    if (auto t = expr::cas_attempt([&] { return collected_trig_rational(e); })) forms.push_back(*t);
+  if (auto r = expr::cas_attempt([&] { return canonical_radicals(base); })) forms.push_back(*r);
   forms.push_back(GiNaC::collect_common_factors(forms.back()));
-  if (expr::tree_size(e, 300) < 300)
+  if (expr::tree_size(base, 300) < 300)
     if (auto n = expr::cas_attempt([&] { return GiNaC::normal(forms.back()); })) {
       forms.push_back(*n);
       if (auto f = expr::cas_attempt([&] { return GiNaC::factor(*n); })) forms.push_back(*f);

@@ -592,7 +592,10 @@ void decide_status(Solved& s, bool homogeneous) {
       s.reason = "not all invariants and no particular solution were found";
   } else {
     s.status = Status::unsolved;
-    s.reason = "no first integral or particular solution was found";
+    // Nothing found: with a time limit, that says nothing about whether an integral exists.
+    s.reason = s.timed_out ? "the time limit was reached before any first integral or particular solution"
+                           : "no first integral or particular solution was found";
+    return;
   }
   if (s.timed_out) s.reason = "time limit reached; " + s.reason;
 }

@@ -8,8 +8,8 @@
 # Then G_perp M_d M^-1 = k cos^nu/(a2^2 + a3^2 + mu a3) [(mu + a3)/cos, a2]: invariant
 # q1 - (mu + a3)/a2 log((1 + sin)/cos), particular V_d = c cos(q2)^(1 - nu), minimal at q2 = 0
 # because a2^2 + a3^2 + mu a3 < 0. m11 is in no condition (free, taken constant).
-# Kept out of specs/: its printed u is 4 KB, over the shipped specs' 2 KB bar (tests/cli). See specs/NOTES.md.
-name: furuta_two_unknowns
+# See specs/NOTES.md.
+name: furuta
 title: Furuta pendulum (IDA-PBC, two unknown entries of M_d)
 source: "Viola, Ortega, Banavar, Acosta, Astolfi, IEEE TAC 52(6), 2007"
 parameters:
