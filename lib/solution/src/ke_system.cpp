@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/gave_up.hpp"
@@ -109,22 +110,71 @@ std::vector<ex> unknown_factors(const ex& e) {
   return out;
 }
 
-// A linear first-order ODE P u' = alpha u + beta (P, alpha, beta free of u): with the integrating
-// factor mu = exp(-int alpha/P), (u mu)' = mu beta/P, so mu u - int mu beta/P is a first integral,
-// the form A u + B with A = mu. Nullopt when a quadrature fails.
-std::optional<FamilyForm> linear_ode(const matching::Pde& pde, const symbol& u) {
+}  // namespace
+
+// A first-order ODE P u' = R(u), R a Laurent polynomial in u with coefficients c_k free of u,
+// reduced to a linear one and solved with its integrating factor:
+//   - linear, R = c1 u + c0: with mu = exp(-int c1/P), (mu u)' = mu c0/P, so mu u - int mu c0/P
+//     is a first integral (A u + B, A = mu);
+//   - Bernoulli, R = c1 u + cn u^n (n != 0, 1): v = u^(1-n) is linear, v' = (1-n)(c1 v + cn)/P,
+//     so the first integral is A u^(1-n) + B;
+//   - Riccati, R = c2 u^2 + c1 u + c0, with a known solution u1 (a root of R that solves the ODE,
+//     such as a constant root): u = u1 + 1/v gives the linear P v' = -(2 c2 u1 + c1) v - c2, so the
+//     first integral is A (u - u1)^(-1) + B.
+// Nullopt when R is none of these or a quadrature fails.
+std::optional<FamilyForm> ode_by_substitution(const matching::Pde& pde, const symbol& u) {
   const ex P = pde.coefficients.front();
-  const ex alpha = GiNaC::normal(pde.rhs.diff(u));
-  const ex beta = GiNaC::normal(pde.rhs - alpha * u);
-  if (P.has(u) || alpha.has(u) || beta.has(u) || P.is_zero()) return std::nullopt;
+  if (P.has(u) || P.is_zero()) return std::nullopt;
   const symbol& x = pde.variables.front();
-  const auto I = integrals::integrate(GiNaC::normal(-alpha / P), x);
-  if (!I) return std::nullopt;
-  const ex mu = GiNaC::normal(expr::exp_to_power(expr::exp_of(*I)));
-  const auto J = integrals::integrate(GiNaC::normal(mu * beta / P), x);
-  if (!J) return std::nullopt;
-  return FamilyForm{mu, GiNaC::normal(-*J), 1};
+  const ex R = GiNaC::expand(GiNaC::normal(pde.rhs));
+  std::map<int, ex> c;  // u's exponent -> coefficient
+  int lo = 0, hi = 0;
+  if (!expr::cas_attempt([&] { lo = R.ldegree(u), hi = R.degree(u); })) return std::nullopt;
+  if (hi - lo > 8) return std::nullopt;
+  for (int k = lo; k <= hi; ++k) {
+    const ex ck = GiNaC::normal(R.coeff(u, k));
+    if (ck.has(u)) return std::nullopt;
+    if (!ck.is_zero()) c[k] = ck;
+  }
+  ex sum = 0;  // R must be exactly this Laurent polynomial (1/(1 + u) is not)
+  for (const auto& [k, ck] : c) sum += ck * GiNaC::pow(u, k);
+  if (!expr::vanishes(sum - R)) return std::nullopt;
+  const auto at = [&](int k) { return c.count(k) ? c.at(k) : ex(0); };
+  // v' = (alpha v + beta)/P solved: mu = exp(-int alpha/P), first integral mu v - int mu beta/P.
+  const auto linear = [&](const ex& alpha, const ex& beta, int power, const ex& shift) -> std::optional<FamilyForm> {
+    const auto I = integrals::integrate(GiNaC::normal(-alpha / P), x);
+    if (!I) return std::nullopt;
+    const ex mu = GiNaC::normal(expr::exp_to_power(expr::exp_of(*I)));
+    const auto J = integrals::integrate(GiNaC::normal(mu * beta / P), x);
+    if (!J) return std::nullopt;
+    return FamilyForm{mu, GiNaC::normal(-*J), power, shift};
+  };
+  std::vector<int> ks;
+  for (const auto& [k, ck] : c) ks.push_back(k);
+  const auto within = [&](std::initializer_list<int> allowed) {
+    return std::all_of(ks.begin(), ks.end(), [&](int k) { return std::find(allowed.begin(), allowed.end(), k) != allowed.end(); });
+  };
+  if (within({0, 1})) return linear(at(1), at(0), 1, 0);
+  if (!c.count(0) && ks.size() == 2 && c.count(1)) {  // Bernoulli
+    const int n = ks.front() == 1 ? ks.back() : ks.front();
+    return linear((1 - n) * at(1), (1 - n) * at(n), 1 - n, 0);
+  }
+  if (!c.count(0) && ks.size() == 1 && ks.front() != 1) {  // R = cn u^n: Bernoulli with c1 = 0
+    const int n = ks.front();
+    return linear(0, (1 - n) * at(n), 1 - n, 0);
+  }
+  if (within({0, 1, 2}) && c.count(2)) {  // Riccati: a known solution among R's roots
+    const ex disc = GiNaC::normal(at(1) * at(1) - 4 * at(2) * at(0));
+    for (int sign : {1, -1}) {
+      const ex u1 = GiNaC::normal((-at(1) + sign * GiNaC::sqrt(disc)) / (2 * at(2)));
+      if (!expr::vanishes(P * u1.diff(x) - (at(2) * u1 * u1 + at(1) * u1 + at(0)))) continue;
+      if (auto f = linear(-(2 * at(2) * u1 + at(1)), -at(2), -1, u1)) return f;
+    }
+  }
+  return std::nullopt;
 }
+
+namespace {
 
 struct State {
   std::vector<std::pair<std::size_t, ex>> values;  // unknown index -> value (may hold other unknowns)
@@ -345,7 +395,7 @@ class Solver {
     Solved ks = solve_one(ptrs, deadline_, none, m_.parameter_values);
     if (ks.timed_out) throw Timeout();
     auto form = family_form(ks, u);
-    if (!form && p.pdes.size() == 1 && f.args.size() == 1) form = linear_ode(p.pdes.front(), u);
+    if (!form && p.pdes.size() == 1 && f.args.size() == 1) form = ode_by_substitution(p.pdes.front(), u);
     if (!form) {
       failure_ = "no first integral of the kinetic-energy PDE of " + f.name + " is of the form A " + f.name +
                  "^k + B";
@@ -590,7 +640,9 @@ std::optional<FamilyForm> family_form(const Solved& s, const symbol& u) {
 
 ex family_value(const FamilyForm& f, const ex& C, int sign) {
   const ex base = GiNaC::normal((C - f.B) / f.A);
-  return f.power == 1 ? base : sign * GiNaC::pow(base, GiNaC::numeric(1, f.power));
+  if (f.power == 1) return f.shift + base;
+  if (f.power == -1) return f.shift + 1 / base;
+  return f.shift + sign * GiNaC::pow(base, GiNaC::numeric(1, f.power));
 }
 
 System solve_system(const std::vector<ex>& conditions, const std::vector<Unknown>& unknowns, const model::Model& m,

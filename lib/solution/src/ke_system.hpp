@@ -50,14 +50,19 @@ struct Pdes {
 Pdes one_unknown_pdes(const std::vector<GiNaC::ex>& conditions, const Unknown& f, const GiNaC::symbol& u,
                       const std::vector<GiNaC::symbol>& coordinates);
 
-// A first integral of f's PDE of the form A u^k + B (A, B free of u, k >= 1) gives the family
-// u = ((C - B)/A)^(1/k) (the branch `sign` when k is even); an explicit solution f = Phi + particular
+// A first integral of f's PDE of the form A (u - u1)^k + B (A, B, u1 free of u, k != 0) gives the family
+// u = u1 + ((C - B)/A)^(1/k) (the branch `sign` when k is even); an explicit solution f = Phi + particular
 // of a linear PDE gives u = C - (-particular). Nullopt when none.
 struct FamilyForm {
   GiNaC::ex A, B;
-  int power = 1;
+  int power = 1;       // k (negative for Bernoulli's and Riccati's substitutions)
+  GiNaC::ex shift = 0;  // u1: the first integral is A (u - u1)^k + B
 };
 std::optional<FamilyForm> family_form(const Solved& s, const GiNaC::symbol& u);
+
+// A first-order ODE P u' = R(u) that a substitution makes linear (linear, Bernoulli, Riccati
+// with a root of R as its known solution), solved with the integrating factor; see the .cpp.
+std::optional<FamilyForm> ode_by_substitution(const matching::Pde& pde, const GiNaC::symbol& u);
 GiNaC::ex family_value(const FamilyForm& f, const GiNaC::ex& C, int sign);
 
 // A constant the kinetic stage introduced: an integration constant or a free function's.

@@ -1,0 +1,88 @@
+// The kinetic-energy ODEs a substitution makes linear (lib/solution/src/ke_system.hpp,
+// ode_by_substitution): each family returned is checked by substitution into its ODE, for a
+// symbolic constant; ODEs outside the classes give nothing.
+#include "ke_system.hpp"
+
+#include "helpers.hpp"
+
+using namespace idapbc;
+using GiNaC::ex;
+using GiNaC::symbol;
+
+namespace {
+
+// P u' = R(u) as the PDE record the kinetic stage builds.
+matching::Pde ode(const symbol& x, const symbol& u, const ex& P, const ex& R) {
+  matching::Pde p;
+  p.unknown = u;
+  p.variables = {x};
+  p.coefficients = {P};
+  p.rhs = R;
+  return p;
+}
+
+// The family's value solves P u' = R(u) for every constant C (and both branches).
+void expect_solves(const matching::Pde& p, const symbol& u, const solution::ke::FamilyForm& f) {
+  const symbol C("C");
+  const symbol& x = p.variables.front();
+  for (int sign : {1, -1}) {
+    const ex v = solution::ke::family_value(f, C, sign);
+    EXPECT_FALSE(v.has(u));
+    const ex residual = p.coefficients.front() * v.diff(x) - p.rhs.subs(u == v);
+    EXPECT_TRUE(expr::vanishes(residual)) << v << " in " << p.coefficients.front() << " u' = " << p.rhs;
+  }
+}
+
+}  // namespace
+
+TEST(KineticOde, LinearWithItsIntegratingFactor) {
+  symbol x("x"), u("u");
+  const auto p = ode(x, u, x, 2 * u + x * x * x);  // x u' = 2 u + x^3
+  const auto f = solution::ke::ode_by_substitution(p, u);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->power, 1);
+  expect_solves(p, u, *f);
+}
+
+TEST(KineticOde, BernoulliBecomesLinear) {
+  symbol x("x"), u("u");
+  const auto p2 = ode(x, u, 1, u + x * u * u);  // u' = u + x u^2 (n = 2: v = 1/u)
+  const auto f2 = solution::ke::ode_by_substitution(p2, u);
+  ASSERT_TRUE(f2);
+  EXPECT_EQ(f2->power, -1);
+  expect_solves(p2, u, *f2);
+  const auto p3 = ode(x, u, x, u + GiNaC::pow(u, 3) * GiNaC::cos(x));  // x u' = u + cos(x) u^3 (by parts)
+  const auto f3 = solution::ke::ode_by_substitution(p3, u);
+  ASSERT_TRUE(f3);
+  expect_solves(p3, u, *f3);
+  const auto q3 = ode(x, u, x, u - x * x * GiNaC::pow(u, 3));  // x u' = u - x^2 u^3 (n = 3: v = u^-2)
+  const auto g3 = solution::ke::ode_by_substitution(q3, u);
+  ASSERT_TRUE(g3);
+  EXPECT_EQ(g3->power, -2);
+  expect_solves(q3, u, *g3);
+  const auto m = ode(x, u, GiNaC::pow(GiNaC::cos(x), 2), GiNaC::sin(x) / u);  // cos^2 u' = sin/u (n = -1)
+  const auto fm = solution::ke::ode_by_substitution(m, u);
+  ASSERT_TRUE(fm);
+  EXPECT_EQ(fm->power, 2);
+  expect_solves(m, u, *fm);
+}
+
+TEST(KineticOde, RiccatiWithAConstantSolution) {
+  symbol x("x"), u("u"), a("a");
+  const auto p = ode(x, u, x, u * u - a * a);  // x u' = u^2 - a^2: u = a solves it
+  const auto f = solution::ke::ode_by_substitution(p, u);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->power, -1);
+  EXPECT_FALSE(f->shift.is_zero());
+  expect_solves(p, u, *f);
+}
+
+// Not in the classes: a Riccati equation without a known solution (Airy's), a non-polynomial
+// right side, and a coefficient of u' that holds u.
+TEST(KineticOde, OutsideTheClassesNothingIsReturned) {
+  symbol x("x"), u("u");
+  EXPECT_FALSE(solution::ke::ode_by_substitution(ode(x, u, 1, u * u + x), u));
+  EXPECT_FALSE(solution::ke::ode_by_substitution(ode(x, u, 1, GiNaC::sin(u)), u));
+  EXPECT_FALSE(solution::ke::ode_by_substitution(ode(x, u, u, x), u));
+  EXPECT_FALSE(solution::ke::ode_by_substitution(ode(x, u, 1, 1 / (1 + u)), u));
+}
