@@ -176,6 +176,63 @@ std::optional<FamilyForm> ode_by_substitution(const matching::Pde& pde, const sy
 
 namespace {
 
+// y' = A y + b(x) with A constant (free of x and y): for each real eigenvalue lambda of A that
+// factoring its characteristic polynomial gives (linear and quadratic factors) and each left
+// eigenvector w (w A = lambda w), (w.y)' = lambda w.y + w.b, so
+// exp(-lambda x) w.y - int exp(-lambda x) w.b dx is a first integral, linear in y. All n of them,
+// or none (a Jordan block, complex eigenvalues or a failed quadrature: the general machinery).
+std::vector<ex> constant_coefficient_integrals(const matching::Pde& pde, const std::vector<symbol>& y) {
+  const std::size_t n = y.size();
+  const symbol& x = pde.variables.front();
+  GiNaC::matrix A(n, n), b(n, 1);
+  GiNaC::exmap yzero;
+  for (const auto& v : y) yzero[v] = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ex F = pde.coefficients[i + 1].expand();
+    for (std::size_t j = 0; j < n; ++j) {
+      A(i, j) = GiNaC::normal(F.diff(y[j]));
+      if (A(i, j).has(x)) return {};
+      for (const auto& v : y)
+        if (A(i, j).has(v)) return {};
+    }
+    b(i, 0) = GiNaC::normal(F.subs(yzero));
+  }
+  const symbol lambda("lambda");
+  const auto charpoly = expr::cas_attempt([&] { return GiNaC::factor(A.charpoly(lambda)); });
+  if (!charpoly) return {};
+  std::vector<ex> roots;
+  const ex fs = GiNaC::is_a<GiNaC::mul>(*charpoly) ? *charpoly : GiNaC::lst{*charpoly};
+  for (std::size_t i = 0; i < fs.nops(); ++i) {
+    const ex f = GiNaC::is_a<GiNaC::power>(fs.op(i)) ? fs.op(i).op(0) : fs.op(i);
+    if (!f.has(lambda)) continue;
+    const int deg = f.degree(lambda);
+    const ex a2 = f.coeff(lambda, 2), a1 = f.coeff(lambda, 1), a0 = f.coeff(lambda, 0);
+    if (deg == 1) {
+      roots.push_back(GiNaC::normal(-a0 / a1));
+    } else if (deg == 2) {
+      const ex disc = GiNaC::normal(a1 * a1 - 4 * a2 * a0);
+      if (GiNaC::is_a<GiNaC::numeric>(disc) && GiNaC::ex_to<GiNaC::numeric>(disc).is_negative()) return {};
+      for (int sign : {1, -1}) roots.push_back(GiNaC::normal((-a1 + sign * GiNaC::sqrt(disc)) / (2 * a2)));
+    } else {
+      return {};
+    }
+  }
+  std::vector<ex> out;
+  for (const ex& l : roots) {
+    GiNaC::matrix shifted = A;
+    for (std::size_t i = 0; i < n; ++i) shifted(i, i) = shifted(i, i) - l;
+    const auto W = expr::cas_attempt([&] { return matching::left_annihilator(shifted); });
+    if (!W || W->rows() != 1) return {};  // a Jordan block (or a repeated root counted twice)
+    ex wy = 0, wb = 0;
+    for (std::size_t j = 0; j < n; ++j) wy += (*W)(0, j) * y[j], wb += (*W)(0, j) * b(j, 0);
+    const ex decay = expr::exp_of(-l * x);
+    const auto J = integrals::integrate(GiNaC::normal(decay * wb), x);
+    if (!J) return {};
+    out.push_back(decay * wy - *J);
+  }
+  return out;
+}
+
 struct State {
   std::vector<std::pair<std::size_t, ex>> values;  // unknown index -> value (may hold other unknowns)
   std::vector<Constant> constants;
@@ -249,6 +306,11 @@ class Solver {
       const std::size_t na = occurring(a, us_).first.size(), nb = occurring(b, us_).first.size();
       return na != nb ? na < nb : simpler(a, b);
     });
+    if (live.size() >= 2) {
+      const std::string before = failure_;
+      if (auto r = ode_system(st, live, depth)) return r;
+      failure_ = before;
+    }
     const ex c = live.front();
     const std::vector<ex> rest(live.begin() + 1, live.end());
     const std::vector<ex> factors = unknown_factors(c);
@@ -377,6 +439,120 @@ class Solver {
     }
     failure_ = fmt::format("the algebraic condition {} = 0 is not of the form A f^k + B in any unknown f", show(c));
     return std::nullopt;
+  }
+
+  // A first-order system: the conditions with derivatives, in the unknowns S (all of one
+  // argument x), as many as S has and linear in their derivatives with a nonsingular matrix,
+  // are y' = F(x, y). Its characteristic PDE u_x + F . grad_y u = 0 has n first integrals
+  // I_k(x, y) (the first-integral machinery); I_k = C_k replace the system, as algebraic
+  // conditions solved by the steps that follow (a linear system's integrals are linear in y).
+  std::optional<State> ode_system(const State& st, const std::vector<ex>& live, int depth) {
+    std::vector<ex> system, others;
+    std::vector<std::size_t> S;
+    for (const auto& c : live) {
+      const auto [all, with_d] = occurring(c, us_);
+      if (with_d.empty()) {
+        others.push_back(c);
+        continue;
+      }
+      system.push_back(c);
+      for (std::size_t i : all)
+        if (std::find(S.begin(), S.end(), i) == S.end()) S.push_back(i);
+    }
+    if (system.size() < 2 || system.size() != S.size()) return std::nullopt;
+    std::sort(S.begin(), S.end());
+    for (const auto& c : others)
+      for (std::size_t i : occurring(c, us_).first)
+        if (std::find(S.begin(), S.end(), i) != S.end()) return std::nullopt;  // S also in an algebraic one
+    const std::vector<symbol>& xs = us_[S.front()].args;
+    if (xs.size() != 1) return std::nullopt;
+    const symbol x = xs.front();
+    for (std::size_t i : S)
+      if (us_[i].args.size() != 1 || !us_[i].args.front().is_equal(x)) return std::nullopt;
+    // f_i(x) -> y_i, f_i'(x) -> d_i.
+    const std::size_t n = S.size();
+    std::vector<symbol> y, d;
+    GiNaC::exmap rep, calls;
+    for (std::size_t k = 0; k < n; ++k) {
+      y.emplace_back(us_[S[k]].name), d.emplace_back("d" + us_[S[k]].name);
+      calls[us_[S[k]].call] = y.back();
+    }
+    GiNaC::matrix E(n, n), b(n, 1);
+    for (std::size_t r = 0; r < n; ++r) {
+      ex c = system[r];
+      for (const ex& call : expr::unknown_function_calls(c)) {
+        if (!GiNaC::is_a<GiNaC::fderivative>(call)) continue;
+        const auto& fd = GiNaC::ex_to<GiNaC::fderivative>(call);
+        for (std::size_t k = 0; k < n; ++k)
+          if (fd.get_serial() == GiNaC::ex_to<GiNaC::function>(us_[S[k]].call).get_serial())
+            rep[call] = d[k];
+      }
+      c = c.subs(rep, GiNaC::subs_options::no_pattern).subs(calls, GiNaC::subs_options::no_pattern);
+      if (!expr::unknown_function_calls(c).empty()) return std::nullopt;
+      GiNaC::exmap dzero;
+      for (const auto& dk : d) dzero[dk] = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const ex a = GiNaC::normal(c.diff(d[k]));
+        for (const auto& dj : d)
+          if (a.has(dj)) return std::nullopt;  // not linear in the derivatives
+        E(r, k) = a;
+      }
+      b(r, 0) = GiNaC::normal(-c.subs(dzero));
+    }
+    if (expr::vanishes(E.determinant())) return std::nullopt;
+    GiNaC::matrix dv(n, 1);
+    for (std::size_t k = 0; k < n; ++k) dv(k, 0) = d[k];
+    const auto F = expr::cas_attempt([&] { return E.solve(dv, b); });
+    if (!F) return std::nullopt;
+    matching::Pde pde;
+    pde.unknown = symbol("U");
+    pde.variables = {x};
+    pde.coefficients = {1};
+    for (std::size_t k = 0; k < n; ++k) {
+      const ex Fk = GiNaC::normal((*F)(k, 0));
+      for (const auto& q : m_.coordinates)
+        if (!q.is_equal(x) && Fk.has(q)) return std::nullopt;
+      pde.variables.push_back(y[k]);
+      pde.coefficients.push_back(Fk);
+    }
+    pde.rhs = 0;
+    pde.origin = "kinetic-energy matching (J_2 eliminated), as a first-order system";
+    std::vector<ex> integrals = constant_coefficient_integrals(pde, y);
+    std::optional<Solved> ks;
+    if (integrals.size() != n) {
+      std::vector<pfaffian::System> none;
+      ks = solve_one({&pde}, deadline_, none, m_.parameter_values);
+      if (ks->timed_out) throw Timeout();
+      if (ks->invariants.size() != n) return std::nullopt;
+      integrals.clear();
+      for (const auto& inv : ks->invariants) integrals.push_back(inv.value);
+    }
+    State s = st;
+    std::vector<ex> conds;
+    GiNaC::exmap back;
+    for (std::size_t k = 0; k < n; ++k) back[y[k]] = us_[S[k]].call;
+    std::vector<std::string> shown;
+    for (const auto& inv : integrals) {
+      Constant C = constant(s.integrations == 0 ? "C" : "C" + std::to_string(s.integrations + 1),
+                            "integration constant of the system in " + names(S));
+      ++s.integrations;
+      conds.push_back(GiNaC::normal(inv.subs(back, GiNaC::subs_options::no_pattern) - C.symbol).numer());
+      shown.push_back(fmt::format("{} = {}", show(inv), C.symbol.get_name()));
+      s.constants.push_back(std::move(C));
+    }
+    if (ks) s.pdes.push_back(*ks);
+    s.steps.push_back(fmt::format("{} from their kinetic-energy ODEs, a first-order system: first integrals {}",
+                                  names(S), fmt::join(shown, ", ")));
+    conds.insert(conds.end(), others.begin(), others.end());
+    if (auto r = run(std::move(s), conds, depth + 1)) return r;
+    failure_ = fmt::format("the system in {}: {}", names(S), failure_);
+    return std::nullopt;
+  }
+
+  std::string names(const std::vector<std::size_t>& S) const {
+    std::vector<std::string> v;
+    for (std::size_t i : S) v.push_back(us_[i].name);
+    return fmt::format("{}", fmt::join(v, ", "));
   }
 
   // The conditions `mine` on unknown i alone: its PDE, a one-constant family.

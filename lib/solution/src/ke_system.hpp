@@ -9,6 +9,10 @@
 //     first-integral machinery: f = F(q, C) with a new integration constant C;
 //   - with derivatives of several, the first of them in the spec's order is solved for, the
 //     others in the condition are left free;
+//   - before these, conditions with derivatives that form a first-order system in their unknowns
+//     (one argument, as many conditions as unknowns, linear in the derivatives) are solved
+//     together: its first integrals (for constant coefficients, from A's left eigenvectors) = C_k
+//     replace them as algebraic conditions;
 // and the result substituted into the remaining conditions. Functions that no condition
 // determines are free: each is taken as a new constant, named and reported. Every constant is
 // then the control stage's to choose (a tuned parameter, box [-10, 10]) unless the spec names it.

@@ -86,3 +86,74 @@ TEST(KineticOde, OutsideTheClassesNothingIsReturned) {
   EXPECT_FALSE(solution::ke::ode_by_substitution(ode(x, u, u, x), u));
   EXPECT_FALSE(solution::ke::ode_by_substitution(ode(x, u, 1, 1 / (1 + u)), u));
 }
+
+// A first-order linear system of kinetic-energy ODEs in two unknowns (solve_system directly,
+// on the model of a spec whose M_d holds them): solved by the first integrals of its
+// characteristic PDE, each condition verified by substitution.
+namespace {
+
+struct SystemCase {
+  model::Model model;
+  std::vector<solution::ke::Unknown> unknowns;
+};
+
+SystemCase two_unknowns() {
+  const std::string yaml = R"Y(
+name: two_unknowns
+parameters: {g: 1}
+unknowns: {m11: [q2], m12: [q2]}
+mechanical:
+  q: [q1, q2]
+  M: [[1, 0], [0, 1]]
+  V: "g*cos(q2)"
+  G: [[1], [0]]
+design:
+  M_d: [["m11(q2)", "m12(q2)"], ["m12(q2)", "1"]]
+  equilibrium: {q1: 0, q2: 0}
+)Y";
+  SystemCase c{pipeline::run_pdes({"t.yaml", yaml}).matching.model, {}};
+  for (const auto& name : {"m11", "m12"})
+    for (const ex& call : expr::unknown_function_calls(c.model.M_d(0, 1) + c.model.M_d(0, 0)))
+      if (GiNaC::ex_to<GiNaC::function>(call).get_name() == name) {
+        solution::ke::Unknown u{call, name, {}};
+        u.args.push_back(GiNaC::ex_to<symbol>(call.op(0)));
+        c.unknowns.push_back(u);
+      }
+  return c;
+}
+
+ex d(const ex& call) { return call.diff(GiNaC::ex_to<symbol>(call.op(0))); }
+
+}  // namespace
+
+TEST(KineticOde, FirstOrderLinearSystemInTwoUnknowns) {
+  SystemCase c = two_unknowns();
+  ASSERT_EQ(c.unknowns.size(), 2u);
+  const ex m11 = c.unknowns[0].call, m12 = c.unknowns[1].call;
+  const symbol q2 = c.unknowns[0].args.front();
+  // Coupled: m11' = m12 + m11 and m12' = m11 - m12 (neither condition holds one unknown alone).
+  const std::vector<ex> conditions{d(m11) - m12 - m11, d(m12) - m11 + m12};
+  expr::SymbolTable table = c.model.spec.symbols;
+  const auto sys = solution::ke::solve_system(conditions, c.unknowns, c.model, table, Deadline(30));
+  ASSERT_TRUE(sys.reason.empty()) << sys.reason;
+  ASSERT_EQ(sys.values.size(), 2u);
+  for (const auto& cond : conditions)
+    EXPECT_TRUE(expr::vanishes(cond.subs(sys.substitution, GiNaC::subs_options::no_pattern)));
+  for (const auto& [name, v] : sys.values) EXPECT_TRUE(expr::unknown_function_calls(v).empty()) << name << " = " << v;
+  EXPECT_TRUE(sys.free.empty());  // both determined (up to the constants), none left free
+  EXPECT_GE(sys.constants.size(), 2u);
+}
+
+// A system whose first integrals are not solvable for the unknowns step by step stays honest:
+// either solved and verified, or a reason, never a wrong claim.
+TEST(KineticOde, NonlinearSystemIsSolvedOrHonestlyNot) {
+  SystemCase c = two_unknowns();
+  const ex m11 = c.unknowns[0].call, m12 = c.unknowns[1].call;
+  const std::vector<ex> conditions{d(m11) - m12 * m12, d(m12) - m11 * m12};
+  expr::SymbolTable table = c.model.spec.symbols;
+  const auto sys = solution::ke::solve_system(conditions, c.unknowns, c.model, table, Deadline(30));
+  if (sys.reason.empty()) {
+    for (const auto& cond : conditions)
+      EXPECT_TRUE(expr::vanishes(cond.subs(sys.substitution, GiNaC::subs_options::no_pattern)));
+  }
+}
