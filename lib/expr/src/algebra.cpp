@@ -172,6 +172,9 @@ std::optional<Evidence> zero_evidence(const GiNaC::ex& e) {
   GiNaC::ex n = normal_form(e);
   if (n.is_zero()) return Evidence::symbolic;
   if (numerically_zero_impl(n)) return Evidence::numeric;
+  // The normal form may have merged radicals across branches (sqrt(a) sqrt(b) -> sqrt(a b)),
+  // which is nonzero where e is zero: e itself at the same points decides.
+  if (!n.is_equal(e) && numerically_zero_impl(e)) return Evidence::numeric;
   return std::nullopt;
 }
 

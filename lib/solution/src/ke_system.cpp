@@ -809,6 +809,15 @@ std::optional<FamilyForm> family_form(const Solved& s, const symbol& u) {
       if (B.has(u)) continue;
       return FamilyForm{A, B, k};
     }
+  // A quadratic a u^2 + b u + c (an exact equation's integral, say): a (u + b/(2a))^2 + c -
+  // b^2/(4a), the form A (u - u1)^2 + B.
+  for (const auto& inv : s.invariants) {
+    const ex p = GiNaC::expand(inv.value);
+    if (!p.has(u) || !p.is_polynomial(u) || p.degree(u) != 2) continue;
+    const ex a = GiNaC::normal(p.coeff(u, 2)), b = GiNaC::normal(p.coeff(u, 1)), c = GiNaC::normal(p.coeff(u, 0));
+    if (a.has(u) || b.has(u) || c.has(u) || expr::vanishes(a)) continue;
+    return FamilyForm{a, GiNaC::normal(c - b * b / (4 * a)), 2, GiNaC::normal(-b / (2 * a))};
+  }
   // A linear PDE (the conditions free of f itself): f = Phi(invariants) + particular.
   if (!s.implicit && !s.multiplier && s.particular) return FamilyForm{1, -*s.particular, 1};
   return std::nullopt;

@@ -157,3 +157,17 @@ TEST(KineticOde, NonlinearSystemIsSolvedOrHonestlyNot) {
       EXPECT_TRUE(expr::vanishes(cond.subs(sys.substitution, GiNaC::subs_options::no_pattern)));
   }
 }
+
+// An exact equation whose first integral is quadratic in the unknown (with a linear term):
+// (2 x m11 + 1) + (x^2 + 2 m11) m11' = 0 has x^2 m11 + x + m11^2 = C; both roots are tried.
+TEST(KineticOde, ExactEquationWithAQuadraticIntegral) {
+  SystemCase c = two_unknowns();
+  const ex m11 = c.unknowns[0].call;
+  const symbol q2 = c.unknowns[0].args.front();
+  const std::vector<ex> conditions{(2 * q2 * m11 + 1) + (q2 * q2 + 2 * m11) * d(m11)};
+  expr::SymbolTable table = c.model.spec.symbols;
+  const auto sys = solution::ke::solve_system(conditions, c.unknowns, c.model, table, Deadline(30));
+  ASSERT_TRUE(sys.reason.empty()) << sys.reason;
+  EXPECT_TRUE(expr::vanishes(conditions.front().subs(sys.substitution, GiNaC::subs_options::no_pattern)));
+  EXPECT_EQ(sys.free, std::vector<std::string>{"m12"});
+}
