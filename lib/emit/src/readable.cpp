@@ -134,6 +134,17 @@ bool has_trig(const ex& e) {
 
 ex trig_shorter(const ex& e);
 
+// A power >= 2 of a sine (of a cosine when !of_sin) in e.
+bool has_trig_square(const ex& e, bool of_sin) {
+  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+      GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer() && GiNaC::ex_to<GiNaC::numeric>(e.op(1)) >= 2 &&
+      (of_sin ? is_ex_the_function(e.op(0), sin) : is_ex_the_function(e.op(0), cos)))
+    return true;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (has_trig_square(e.op(i), of_sin)) return true;
+  return false;
+}
+
 bool has_trig_in(const ex& e, const ex& x) {
   if ((is_ex_the_function(e, sin) || is_ex_the_function(e, cos)) && e.has(x)) return true;
   for (std::size_t i = 0; i < e.nops(); ++i)
@@ -151,14 +162,17 @@ ex trig_shorter(const ex& e) {
   if (e.nops() == 0) return e;
   TrigShorter again;
   ex r = e.map(again);
-  if (!GiNaC::is_a<GiNaC::add>(r) || !has_trig(r) || expr::tree_size(r, 800) >= 800) return r;
+  if (!GiNaC::is_a<GiNaC::add>(r) || expr::tree_size(r, 800) >= 800) return r;
+  // Compared by tree size (printing every subtree at every level would be quadratic); the
+  // final choice among whole forms is by printed length (shortest).
   ex best = r;
-  std::size_t length = expr::print(r).size();
+  std::size_t size = expr::tree_size(r);
   for (bool to_cos : {true, false}) {
+    if (!has_trig_square(r, to_cos)) continue;
     auto c = expr::cas_attempt([&] { return GiNaC::collect_common_factors(pythagorean(r, to_cos).expand()); });
     if (!c) continue;
-    const std::size_t l = expr::print(*c).size();
-    if (l < length) best = *c, length = l;
+    const std::size_t l = expr::tree_size(*c);
+    if (l < size) best = *c, size = l;
   }
   return best;
 }
@@ -185,6 +199,14 @@ ex reduce_squares(const ex& p, const std::vector<std::pair<GiNaC::symbol, GiNaC:
   }
   return r;
 }
+
+// Sizes (expression tree nodes) above which the costly forms are not tried: GiNaC's factor is
+// multivariate and slow on large polynomials with many parameters, collect_common_factors on
+// very large sums.
+constexpr std::size_t kFactorSize = 300;
+constexpr std::size_t kCollectSize = 2000;
+// Printed length above which an expression is also tried collected (collected_trig_rational).
+constexpr std::size_t kLong = 1500;
 
 using SinCos = std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>;
 
@@ -214,12 +236,16 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
         continue;
       }
       const int k = -GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_int();
-      const ex reduced = reduce_squares(f.op(0), sc);
-      auto cached = factored_bases.find(reduced);
-      if (cached == factored_bases.end())
+      // Bases recur in many terms: each is reduced and factored once (keyed as it stands).
+      auto cached = factored_bases.find(f.op(0));
+      if (cached == factored_bases.end()) {
+        const ex reduced = reduce_squares(f.op(0), sc);
+        const bool small = expr::tree_size(reduced, kFactorSize) < kFactorSize;
         cached = factored_bases
-                     .emplace(reduced, expr::cas_attempt([&] { return GiNaC::factor(reduced); }).value_or(reduced))
+                     .emplace(f.op(0), small ? expr::cas_attempt([&] { return GiNaC::factor(reduced); }).value_or(reduced)
+                                             : reduced)
                      .first;
+      }
       const ex factored = cached->second;
       for (std::size_t l = 0; l < (GiNaC::is_a<GiNaC::mul>(factored) ? factored.nops() : 1); ++l) {
         const ex g = GiNaC::is_a<GiNaC::mul>(factored) ? factored.op(l) : factored;
@@ -362,31 +388,35 @@ ex collected_trig_rational(const ex& e0) {
 
 }  // namespace
 
-constexpr std::size_t kLong = 1500;
 
 ex shortest(const ex& e) {
-  std::vector<ex> forms{e};
+  // Each form printed once (printing sorts terms: it is not cheap on large expressions).
+  std::vector<std::pair<ex, std::size_t>> forms{{e, expr::print(e).size()}};
+  const auto add = [&](const ex& f) { forms.emplace_back(f, expr::print(f).size()); };
   ex base = e;
+  std::size_t base_length = forms.front().second;
   if (has_trig(e))
-    if (auto t = expr::cas_attempt([&] { return trig_shorter(e); }))
-      if (expr::print(*t).size() < expr::print(e).size()) base = *t, forms.push_back(*t);
-  // Only for long expressions (what a reader cannot take in): it costs normal forms.
-  if (has_trig(e) && expr::print(base).size() > kLong && expr::tree_size(e, 4000) < 4000)
-    if (auto t = expr::cas_attempt([&] { return collected_trig_rational(e); })) forms.push_back(*t);
-  if (auto r = expr::cas_attempt([&] { return canonical_radicals(base); })) forms.push_back(*r);
-  forms.push_back(GiNaC::collect_common_factors(forms.back()));
-  if (expr::tree_size(base, 300) < 300)
-    if (auto n = expr::cas_attempt([&] { return GiNaC::normal(forms.back()); })) {
-      forms.push_back(*n);
-      if (auto f = expr::cas_attempt([&] { return GiNaC::factor(*n); })) forms.push_back(*f);
+    if (auto t = expr::cas_attempt([&] { return trig_shorter(e); })) {
+      add(*t);
+      if (forms.back().second < base_length) base = *t, base_length = forms.back().second;
     }
-  ex best = e;
-  std::size_t length = expr::print(e).size();
-  for (const ex& f : forms) {
-    const std::size_t l = expr::print(f).size();
-    if (l < length) best = f, length = l;
-  }
-  return best;
+  // Only for long expressions (what a reader cannot take in): it costs normal forms.
+  if (has_trig(e) && base_length > kLong && expr::tree_size(e, 4000) < 4000)
+    if (auto t = expr::cas_attempt([&] { return collected_trig_rational(e); })) add(*t);
+  ex last = base;
+  if (auto r = expr::cas_attempt([&] { return canonical_radicals(base); })) add(last = *r);
+  if (expr::tree_size(last, kCollectSize) < kCollectSize) add(last = GiNaC::collect_common_factors(last));
+  if (expr::tree_size(base, 300) < 300)
+    if (auto n = expr::cas_attempt([&] { return GiNaC::normal(last); })) {
+      add(*n);
+      if (expr::tree_size(*n, kFactorSize) < kFactorSize)
+        if (auto f = expr::cas_attempt([&] { return GiNaC::factor(*n); })) add(*f);
+    }
+  // The shortest, the first of equals (the order above).
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < forms.size(); ++k)
+    if (forms[k].second < forms[best].second) best = k;
+  return forms[best].first;
 }
 
 std::vector<Abbreviation> abbreviate(std::vector<ex>& exprs, const spec::Spec& s, std::size_t max_count,
