@@ -98,11 +98,33 @@ ex tidy(const ex& e) { return expr::tree_size(e, 400) < 400 ? GiNaC::normal(e) :
 // than 2000 nodes: the normal form, else 20 random points in 50 digits) or of
 // expr::numerically_zero (larger rows), the weakest kept; expr::rows_zero_evidence does the
 // same with less work (one point rejects first, the rows compiled once for the points).
-void verify(Law& c, const matrix& residual, const Deadline& deadline) {
+// Residual rows of at least this many nodes get no normal form (the numeric test only).
+constexpr std::size_t kSymbolicNodes = 2000;
+
+// `general`: the verified law with Phi free, of which this one is an instance (Phi chosen).
+// Its residual vanishes identically in Phi and its derivatives (taken as independent), so it
+// vanishes for any Phi: with symbolic evidence there is nothing left to check; with numeric
+// evidence only the normal form is tried here (it may give symbolic evidence, as a check of
+// its own would), else the general law's numeric evidence stands. The certificate is as strong
+// as one check of its own, at less cost.
+void verify(Law& c, const matrix& residual, const Deadline& deadline, const Law* general = nullptr) {
   std::vector<ex> rows;
   for (unsigned i = 0; i < residual.rows(); ++i) rows.push_back(residual(i, 0));
   deadline.check();
-  const auto ev = expr::rows_zero_evidence(rows, 2000, true, [&] { deadline.check(); });
+  if (general && general->closed_loop_verified) {
+    c.closed_loop_verified = true;
+    c.verified_by = Evidence::symbolic;
+    if (general->verified_by == Evidence::symbolic) return;
+    for (const auto& r : rows) {
+      deadline.check();
+      if (!r.is_zero() && (expr::tree_size(r, kSymbolicNodes) >= kSymbolicNodes || !expr::symbolically_zero(r))) {
+        c.verified_by = general->verified_by;
+        return;
+      }
+    }
+    return;
+  }
+  const auto ev = expr::rows_zero_evidence(rows, kSymbolicNodes, true, [&] { deadline.check(); });
   c.closed_loop_verified = true;
   c.verified_by = Evidence::symbolic;
   for (const auto& e : ev) {
@@ -122,7 +144,7 @@ matrix column(const std::vector<ex>& v) {
 }
 
 // PCH: H_d = H + H_a, u from the matching identity, the closed loop checked.
-Law pch_law(const model::Model& m, const ex& H_a, const Deadline& deadline) {
+Law pch_law(const model::Model& m, const ex& H_a, const Deadline& deadline, const Law* general = nullptr) {
   Law c;
   c.H_d = m.H + H_a;
   const auto& x = m.coordinates;
@@ -130,7 +152,7 @@ Law pch_law(const model::Model& m, const ex& H_a, const Deadline& deadline) {
   matrix open = m.J.sub(m.R).mul(gradient(m.H, x));
   matrix u = left_solve(m.g, target.sub(open));
   for (unsigned i = 0; i < u.rows(); ++i) c.u.push_back(tidy(u(i, 0)));
-  verify(c, open.add(m.g.mul(column(c.u))).sub(target), deadline);
+  verify(c, open.add(m.g.mul(column(c.u))).sub(target), deadline, general);
   return c;
 }
 
@@ -155,7 +177,8 @@ Mechanics mechanics(const solution::Solution& sol) {
 }
 
 // Mechanical: H_d = p' M_d^-1 p / 2 + V_d and tau of eq. (3a), the closed loop checked.
-Law mechanical_law(const model::Model& m, const Mechanics& k, const ex& V_d, const Deadline& deadline) {
+Law mechanical_law(const model::Model& m, const Mechanics& k, const ex& V_d, const Deadline& deadline,
+                   const Law* general = nullptr) {
   const auto& q = m.coordinates;
   Law c;
   c.H_d = (k.pv.transpose().mul(k.Mdinv).mul(k.pv))(0, 0) / 2 + V_d;
@@ -169,7 +192,7 @@ Law mechanical_law(const model::Model& m, const Mechanics& k, const ex& V_d, con
   // Closed loop p' = -grad_q H + G tau against -M_d M^-1 grad_q H_d + (J_2 - G Kv G') grad_p H_d.
   matrix closed = G.mul(column(c.u)).sub(gradient(k.H, q));
   matrix target = damping.mul(dHdp).sub(k.MdMinv.mul(gradient(c.H_d, q)));
-  verify(c, closed.sub(target), deadline);
+  verify(c, closed.sub(target), deadline, general);
   return c;
 }
 
@@ -260,11 +283,12 @@ std::optional<Controller> build(const solution::Solution& sol, const Deadline& d
   const model::Model& m = u.m;
   const bool mech = u.mech;
   const solution::Solved& s = u.s;
-  auto law = [&](const ex& phi) {
-    return mech ? mechanical_law(m, *u.k, phi + *s.particular, deadline) : pch_law(m, phi + *s.particular, deadline);
+  auto law = [&](const ex& phi, const Law* general) {
+    return mech ? mechanical_law(m, *u.k, phi + *s.particular, deadline, general)
+                : pch_law(m, phi + *s.particular, deadline, general);
   };
   Controller c;
-  c.general = law(symbolic_phi(s));
+  c.general = law(symbolic_phi(s), nullptr);
 
   const detail::Shaping& shaping = u.shaping;
   c.equilibrium = detail::choose_phi(shaping, m.spec, deadline);
@@ -287,7 +311,7 @@ std::optional<Controller> build(const solution::Solution& sol, const Deadline& d
     explain(eq, u, also, deadline);
     return c;
   }
-  Law chosen = law(detail::phi_of_x(eq, shaping.invariants));
+  Law chosen = law(detail::phi_of_x(eq, shaping.invariants), &c.general);  // an instance of the general law
   detail::check_minimum(eq, chosen.H_d, eq.coordinates, eq.point, m.parameter_values, deadline);
   if (eq.assignable && !chosen.closed_loop_verified) {
     eq.assignable = false;
