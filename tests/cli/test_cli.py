@@ -533,6 +533,24 @@ class Cli(unittest.TestCase):
         self.assertIn("time limit", p.stdout)
         self.assertNotIn("no first integral", p.stdout)
 
+    # Issue 16: the invariants found before a time limit are kept (partial, verified), not lost.
+    # sum x_(i+1)^2 u_i + u_n = 0 (n = 8): its last pairs close at once, the rest takes seconds.
+    def test_time_limit_keeps_the_invariants_found(self):
+        n = 8
+        coeffs = ", ".join(f'"x{i + 1}^2"' for i in range(1, n)) + ', "1"'
+        spec = ("name: chain\npde:\n  variables: [%s]\n  equations:\n    - coefficients: [%s]\n"
+                "      rhs: \"0\"\n" % (", ".join(f"x{i}" for i in range(1, n + 1)), coeffs))
+        p = run("solve", "-", "--format", "json", "--timeout", "0.3", stdin=spec)
+        self.assertEqual(p.returncode, 3, p.stderr)
+        j = json.loads(p.stdout)
+        self.assertEqual(j["time_limit_reached"], "solution")
+        s = j["solutions"][0]
+        self.assertEqual(s["status"], "partial", s.get("reason"))
+        self.assertTrue(s["verified"])
+        self.assertGreaterEqual(len(s["invariants"]), 1)
+        self.assertLess(len(s["invariants"]), n - 1)
+        self.assertIn("time limit reached", s["reason"])
+
     # A parameter named like an internal symbol (xi1, C) changes nothing but names.
     def test_parameter_names_never_collide_with_internal_ones(self):
         import yaml

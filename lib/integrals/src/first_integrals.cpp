@@ -2,6 +2,7 @@
 #include "idapbc/integrals/first_integrals.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <random>
 
@@ -123,9 +124,13 @@ class Collector {
 // Invariants of a single field from closed pairs, then by reduction: an
 // invariant psi linear in a variable x_k gives x_k = (c - B)/A on its level
 // sets, which may close further pairs (Sneddon ch. 2, sec. 3).
-std::vector<Invariant> pair_integrals(const Operator& op, const std::vector<symbol>& x,
-                                      const Deadline& deadline) {
-  std::vector<Invariant> out;
+// Past a time limit, only invariants of fewer nodes than this are still tested and kept.
+constexpr std::size_t kSmallAfterLimit = 200;
+
+// `out` receives each invariant as it is found, so that what was found before a time limit
+// (Timeout, thrown by deadline.check()) is still there for the caller.
+void pair_integrals(const Operator& op, const std::vector<symbol>& x, const Deadline& deadline,
+                    std::vector<Invariant>& out) {
   const std::size_t n = x.size();
   std::vector<symbol> constants;
   for (std::size_t k = 0; k < n; ++k)
@@ -258,7 +263,6 @@ std::vector<Invariant> pair_integrals(const Operator& op, const std::vector<symb
     open = still;
     if (!progress) break;
   }
-  return out;
 }
 
 }  // namespace
@@ -331,8 +335,20 @@ std::vector<Invariant> collect_invariants(Collector& col, const std::vector<Oper
   std::vector<std::vector<Invariant>> per_op;
   for (const auto& op : ops) {
     per_op.emplace_back();
-    expr::cas_attempt([&] { per_op.back() = pair_integrals(op, x, deadline); });
-    for (const auto& inv : per_op.back()) expr::cas_attempt([&] { col.offer(inv.value, inv.method, inv.multipliers); });
+    auto offer_found = [&](std::size_t max_nodes) {
+      for (const auto& inv : per_op.back())
+        if (expr::tree_size(inv.value, max_nodes) < max_nodes)
+          expr::cas_attempt([&] { col.offer(inv.value, inv.method, inv.multipliers); });
+    };
+    try {
+      if (!expr::cas_attempt([&] { pair_integrals(op, x, deadline, per_op.back()); })) per_op.back().clear();
+    } catch (const Timeout&) {
+      // The invariants found before the limit are kept (and verified like any), the small ones
+      // only: past the limit, testing a large one could take longer than the limit itself.
+      offer_found(kSmallAfterLimit);
+      throw;
+    }
+    offer_found(std::numeric_limits<std::size_t>::max());
     if (col.done()) return col.found();
   }
   // 3. Constant coefficients after a complete set of one field.
