@@ -177,8 +177,8 @@ std::optional<FamilyForm> ode_by_substitution(const matching::Pde& pde, const sy
 namespace {
 
 // y' = A y + b(x) with A constant (free of x and y): for each real eigenvalue lambda of A that
-// factoring its characteristic polynomial gives (linear and quadratic factors) and each left
-// eigenvector w (w A = lambda w), (w.y)' = lambda w.y + w.b, so
+// factoring its characteristic polynomial gives (linear and quadratic factors) and each vector w
+// of a basis of its left eigenspace (w A = lambda w), (w.y)' = lambda w.y + w.b, so
 // exp(-lambda x) w.y - int exp(-lambda x) w.b dx is a first integral, linear in y. All n of them,
 // or none (a Jordan block, complex eigenvalues or a failed quadrature: the general machinery).
 std::vector<ex> constant_coefficient_integrals(const matching::Pde& pde, const std::vector<symbol>& y) {
@@ -217,19 +217,26 @@ std::vector<ex> constant_coefficient_integrals(const matching::Pde& pde, const s
       return {};
     }
   }
+  // In a fixed order (by printed form, not GiNaC's): the constants' names follow it.
+  std::sort(roots.begin(), roots.end(), [](const ex& a, const ex& b) { return expr::print(a) < expr::print(b); });
+  roots.erase(std::unique(roots.begin(), roots.end(), [](const ex& a, const ex& b) { return expr::equal(a, b); }),
+              roots.end());
   std::vector<ex> out;
   for (const ex& l : roots) {
     GiNaC::matrix shifted = A;
     for (std::size_t i = 0; i < n; ++i) shifted(i, i) = shifted(i, i) - l;
     const auto W = expr::cas_attempt([&] { return matching::left_annihilator(shifted); });
-    if (!W || W->rows() != 1) return {};  // a Jordan block (or a repeated root counted twice)
-    ex wy = 0, wb = 0;
-    for (std::size_t j = 0; j < n; ++j) wy += (*W)(0, j) * y[j], wb += (*W)(0, j) * b(j, 0);
+    if (!W) return {};
     const ex decay = expr::exp_of(-l * x);
-    const auto J = integrals::integrate(GiNaC::normal(decay * wb), x);
-    if (!J) return {};
-    out.push_back(decay * wy - *J);
+    for (unsigned r = 0; r < W->rows(); ++r) {  // a basis of the left eigenspace
+      ex wy = 0, wb = 0;
+      for (std::size_t j = 0; j < n; ++j) wy += (*W)(r, j) * y[j], wb += (*W)(r, j) * b(j, 0);
+      const auto J = integrals::integrate(GiNaC::normal(decay * wb), x);
+      if (!J) return {};
+      out.push_back(decay * wy - *J);
+    }
   }
+  if (out.size() != n) return {};  // a Jordan block: fewer eigenvectors than n
   return out;
 }
 

@@ -171,3 +171,20 @@ TEST(KineticOde, ExactEquationWithAQuadraticIntegral) {
   EXPECT_TRUE(expr::vanishes(conditions.front().subs(sys.substitution, GiNaC::subs_options::no_pattern)));
   EXPECT_EQ(sys.free, std::vector<std::string>{"m12"});
 }
+
+// A repeated eigenvalue with a full eigenspace (A = a I, a diagonal system) gives both first
+// integrals from the left eigenspace's basis; a Jordan block (m11' = m12, m12' = 0 has A
+// nilpotent) is left to the general machinery, and either way the result is verified.
+TEST(KineticOde, RepeatedEigenvalueAndJordanBlock) {
+  SystemCase c = two_unknowns();
+  const ex m11 = c.unknowns[0].call, m12 = c.unknowns[1].call;
+  for (const auto& conditions : {std::vector<ex>{d(m11) - 2 * m11, d(m12) - 2 * m12},
+                                 std::vector<ex>{d(m11) - m12, d(m12)}}) {
+    expr::SymbolTable table = c.model.spec.symbols;
+    const auto sys = solution::ke::solve_system(conditions, c.unknowns, c.model, table, Deadline(30));
+    ASSERT_TRUE(sys.reason.empty()) << sys.reason;
+    for (const auto& cond : conditions)
+      EXPECT_TRUE(expr::vanishes(cond.subs(sys.substitution, GiNaC::subs_options::no_pattern)));
+    EXPECT_TRUE(sys.free.empty());
+  }
+}
