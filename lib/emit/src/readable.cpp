@@ -99,30 +99,12 @@ void count(const ex& e, std::map<ex, std::size_t, GiNaC::ex_is_less>& seen) {
   for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), seen);
 }
 
-// sin(a)^n (n >= 2) as sin(a)^(n mod 2) (1 - cos(a)^2)^(n div 2) when to_cos, and the same
-// for cos(a)^n otherwise.
-ex pythagorean(const ex& e, bool to_cos);
-
-struct Pythagorean : GiNaC::map_function {
-  bool to_cos;
-  explicit Pythagorean(bool c) : to_cos(c) {}
-  ex operator()(const ex& x) override { return pythagorean(x, to_cos); }
-};
-
+// sin^2 = 1 - cos^2 applied to every power >= 2 of a sine (cos^2 = 1 - sin^2 when !to_cos):
+// GiNaC's algebraic substitution turns sin(a)^5 into sin(a) (1 - cos(a)^2)^2.
 ex pythagorean(const ex& e, bool to_cos) {
-  if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1))) {
-    const auto& n = GiNaC::ex_to<GiNaC::numeric>(e.op(1));
-    const ex& b = e.op(0);
-    const bool from = to_cos ? is_ex_the_function(b, sin) : is_ex_the_function(b, cos);
-    if (from && n.is_pos_integer() && n >= 2) {
-      const ex other = to_cos ? GiNaC::cos(b.op(0)) : GiNaC::sin(b.op(0));
-      const long k = n.to_long();
-      return GiNaC::pow(b, k % 2) * GiNaC::pow(1 - GiNaC::pow(other, 2), k / 2);
-    }
-  }
-  if (e.nops() == 0) return e;
-  Pythagorean again(to_cos);
-  return e.map(again);
+  const ex w = GiNaC::wild();
+  return to_cos ? e.subs(GiNaC::pow(GiNaC::sin(w), 2) == 1 - GiNaC::pow(GiNaC::cos(w), 2), GiNaC::subs_options::algebraic)
+                : e.subs(GiNaC::pow(GiNaC::cos(w), 2) == 1 - GiNaC::pow(GiNaC::sin(w), 2), GiNaC::subs_options::algebraic);
 }
 
 bool has_trig(const ex& e) {
@@ -142,13 +124,6 @@ bool has_trig_square(const ex& e, bool of_sin) {
     return true;
   for (std::size_t i = 0; i < e.nops(); ++i)
     if (has_trig_square(e.op(i), of_sin)) return true;
-  return false;
-}
-
-bool has_trig_in(const ex& e, const ex& x) {
-  if ((is_ex_the_function(e, sin) || is_ex_the_function(e, cos)) && e.has(x)) return true;
-  for (std::size_t i = 0; i < e.nops(); ++i)
-    if (has_trig_in(e.op(i), x)) return true;
   return false;
 }
 
@@ -359,9 +334,14 @@ ex collected_trig_rational(const ex& e0) {
   GiNaC::exset syms;
   for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
     if (GiNaC::is_a<GiNaC::symbol>(*it)) syms.insert(*it);
+  GiNaC::exset trig_args;
+  trig_calls(e, trig_args);
+  const auto in_trig = [&](const ex& x) {
+    return std::any_of(trig_args.begin(), trig_args.end(), [&](const ex& a) { return a.has(x); });
+  };
   GiNaC::lst vars;
   for (const ex& x : syms)
-    if (e.is_polynomial(x) && !has_trig_in(e, x)) vars.append(x);
+    if (e.is_polynomial(x) && !in_trig(x)) vars.append(x);
   FactorCache cache;
   if (vars.nops() == 0) return trig_rational(e, cache).subs(back, GiNaC::subs_options::no_pattern);
   const ex c = GiNaC::collect(e.expand(), vars, true);
@@ -406,7 +386,7 @@ ex shortest(const ex& e) {
   ex last = base;
   if (auto r = expr::cas_attempt([&] { return canonical_radicals(base); })) add(last = *r);
   if (expr::tree_size(last, kCollectSize) < kCollectSize) add(last = GiNaC::collect_common_factors(last));
-  if (expr::tree_size(base, 300) < 300)
+  if (expr::tree_size(base, kFactorSize) < kFactorSize)
     if (auto n = expr::cas_attempt([&] { return GiNaC::normal(last); })) {
       add(*n);
       if (expr::tree_size(*n, kFactorSize) < kFactorSize)
