@@ -79,7 +79,7 @@ idapbc_stage(core SOURCES lib/core/src/error.cpp lib/core/src/cli_errors.cpp lib
 idapbc_stage(expr SOURCES lib/expr/src/symbol_table.cpp lib/expr/src/parse.cpp
              lib/expr/src/algebra.cpp lib/expr/src/tex_name.cpp lib/expr/src/print.cpp
              lib/expr/src/trig.cpp lib/expr/src/cse.cpp lib/expr/src/compile.cpp
-             lib/expr/src/gave_up.cpp
+             lib/expr/src/gave_up.cpp lib/expr/src/linear.cpp
              DEPS idapbc::core idapbc_cas)
 idapbc_stage(spec SOURCES lib/spec/src/source.cpp lib/spec/src/read_spec.cpp
              DEPS idapbc::expr ${IDAPBC_YAML} nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include "dense.hpp"
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/gave_up.hpp"
+#include "idapbc/expr/linear.hpp"
 #include "idapbc/expr/print.hpp"
 #include "landscape.hpp"
 
@@ -156,7 +157,7 @@ Analysis analyse(const Shaping& s, const GiNaC::matrix* Md, const std::vector<Gi
         GiNaC::matrix L(r, r);
         for (unsigned i = 0; i < r; ++i)
           for (unsigned j = 0; j < r; ++j) L(i, j) = M(i, j);
-        add(L.determinant(), Condition::Relation::positive, fmt::format("M_d(q*) (leading minor {} of {})", r, M.rows()));
+        add(expr::determinant(L), Condition::Relation::positive, fmt::format("M_d(q*) (leading minor {} of {})", r, M.rows()));
       }
     }
     // The gradient of Phi at xi*: (Jx Jx') a = -Jx g0; the residual g0 + Jx' a must vanish.
@@ -217,7 +218,7 @@ Analysis analyse(const Shaping& s, const GiNaC::matrix* Md, const std::vector<Gi
       GiNaC::matrix L(static_cast<unsigned>(k) + r, static_cast<unsigned>(k) + r);
       for (unsigned i = 0; i < L.rows(); ++i)
         for (unsigned j = 0; j < L.cols(); ++j) L(i, j) = Bb(i, j);
-      const ex d = sign * L.determinant();
+      const ex d = sign * expr::determinant(L);
       const std::string what = fmt::format("the Hessian of H_d at x* on the directions Phi cannot shape (bordered minor {} of {})",
                                            r - k, n - k);
       if (r == n && symbolically_zero(d)) {

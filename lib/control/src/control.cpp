@@ -107,9 +107,21 @@ constexpr std::size_t kSymbolicNodes = 2000;
 // evidence only the normal form is tried here (it may give symbolic evidence, as a check of
 // its own would), else the general law's numeric evidence stands. The certificate is as strong
 // as one check of its own, at less cost.
-void verify(Law& c, const matrix& residual, const Deadline& deadline, const Law* general = nullptr) {
+// `split`: symbols the residual is a quadratic polynomial in (the momenta): each row is tested
+// through its Taylor coefficients in them (expr::taylor_pieces), which vanish iff the row does
+// and are free of them, so that each normal form is smaller (a row's costs far more).
+void verify(Law& c, const matrix& residual, const Deadline& deadline, const Law* general,
+            const std::vector<GiNaC::symbol>& split) {
   std::vector<ex> rows;
-  for (unsigned i = 0; i < residual.rows(); ++i) rows.push_back(residual(i, 0));
+  for (unsigned i = 0; i < residual.rows(); ++i) {
+    const ex r = residual(i, 0);
+    auto pieces = split.empty() ? std::nullopt : expr::taylor_pieces(r, split, 2);
+    if (!pieces) {
+      rows.push_back(r);
+      continue;
+    }
+    rows.insert(rows.end(), pieces->begin(), pieces->end());
+  }
   deadline.check();
   if (general && general->closed_loop_verified) {
     c.closed_loop_verified = true;
@@ -152,7 +164,7 @@ Law pch_law(const model::Model& m, const ex& H_a, const Deadline& deadline, cons
   matrix open = m.J.sub(m.R).mul(gradient(m.H, x));
   matrix u = left_solve(m.g, target.sub(open));
   for (unsigned i = 0; i < u.rows(); ++i) c.u.push_back(tidy(u(i, 0)));
-  verify(c, open.add(m.g.mul(column(c.u))).sub(target), deadline, general);
+  verify(c, open.add(m.g.mul(column(c.u))).sub(target), deadline, general, {});
   return c;
 }
 
@@ -192,7 +204,7 @@ Law mechanical_law(const model::Model& m, const Mechanics& k, const ex& V_d, con
   // Closed loop p' = -grad_q H + G tau against -M_d M^-1 grad_q H_d + (J_2 - G Kv G') grad_p H_d.
   matrix closed = G.mul(column(c.u)).sub(gradient(k.H, q));
   matrix target = damping.mul(dHdp).sub(k.MdMinv.mul(gradient(c.H_d, q)));
-  verify(c, closed.sub(target), deadline, general);
+  verify(c, closed.sub(target), deadline, general, m.spec.p);
   return c;
 }
 

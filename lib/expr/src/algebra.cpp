@@ -70,18 +70,70 @@ GiNaC::exset unknown_function_calls(const GiNaC::ex& e) {
 
 namespace {
 
+// Square roots as symbols: every power b^(k/2), k odd, becomes s^k, with s standing for
+// sqrt(b) (one symbol per base; a root inside a base first). Function calls are atoms, as
+// the normal form takes them.
+struct Radicals : GiNaC::map_function {
+  std::vector<std::pair<GiNaC::symbol, GiNaC::ex>> roots;  // s and s^2, inner roots first
+  std::map<GiNaC::ex, GiNaC::symbol, GiNaC::ex_is_less> by_base;
+  GiNaC::ex operator()(const GiNaC::ex& e) override {
+    if (GiNaC::is_a<GiNaC::function>(e)) return e;
+    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1))) {
+      const GiNaC::numeric k = GiNaC::ex_to<GiNaC::numeric>(e.op(1)) * 2;
+      if (k.is_integer() && k.is_odd()) {
+        const GiNaC::ex b = (*this)(e.op(0));
+        auto it = by_base.find(b);
+        if (it == by_base.end()) {
+          roots.emplace_back(GiNaC::symbol(), b);
+          it = by_base.emplace(b, roots.back().first).first;
+        }
+        return GiNaC::pow(it->second, k);
+      }
+    }
+    return e.map(*this);
+  }
+};
+
+// True when `e` is identically zero by the relations s^2 = b of its square roots: its
+// numerator, a polynomial in the roots' symbols, with each s^k reduced to b^(k div 2) s^(k mod 2)
+// (outer roots first, so that the inner ones a base brings in are reduced after), is the zero
+// polynomial. Every step is an identity, so true is a proof; false decides nothing (roots of
+// different bases may still be related, sqrt(2) sqrt(3) = sqrt(6)).
+bool zero_by_roots(const GiNaC::ex& e) {
+  Radicals r;
+  const GiNaC::ex m = r(e);
+  if (r.roots.empty()) return false;
+  GiNaC::ex num = GiNaC::numer(GiNaC::normal(m)).expand();
+  for (auto it = r.roots.rbegin(); it != r.roots.rend(); ++it) {
+    const auto& [s, b] = *it;
+    if (!num.is_polynomial(s)) return false;
+    const int d = num.degree(s);
+    if (d < 2) continue;
+    GiNaC::ex out = 0;
+    for (int k = 0; k <= d; ++k) {
+      const GiNaC::ex c = num.coeff(s, k);
+      if (!c.is_zero()) out += c * GiNaC::pow(b, k / 2) * GiNaC::pow(s, k % 2);
+    }
+    num = out.expand();
+  }
+  return num.is_zero() || GiNaC::normal(num).is_zero();
+}
+
 // `e` itself when GiNaC gives up on it.
 GiNaC::ex normal_form(const GiNaC::ex& e) {
   return cas_attempt([&] {
            GiNaC::ex n = GiNaC::normal(e);
-           if (n.is_zero() || (!n.has(GiNaC::sin(GiNaC::wild())) && !n.has(GiNaC::cos(GiNaC::wild())) &&
-                                  !n.has(GiNaC::tan(GiNaC::wild()))))
+           if (n.is_zero()) return n;
+           if (zero_by_roots(n)) return GiNaC::ex(0);
+           if (!n.has(GiNaC::sin(GiNaC::wild())) && !n.has(GiNaC::cos(GiNaC::wild())) &&
+               !n.has(GiNaC::tan(GiNaC::wild())))
              return n;
            GiNaC::ex t = n.subs(GiNaC::tan(GiNaC::wild()) == GiNaC::sin(GiNaC::wild()) / GiNaC::cos(GiNaC::wild()));
            t = GiNaC::normal(expand_trig(t)).numer().expand();
            t = t.subs(GiNaC::pow(GiNaC::sin(GiNaC::wild()), 2) == 1 - GiNaC::pow(GiNaC::cos(GiNaC::wild()), 2),
                       GiNaC::subs_options::algebraic);
-           return GiNaC::normal(t);
+           t = GiNaC::normal(t);
+           return !t.is_zero() && zero_by_roots(t) ? GiNaC::ex(0) : t;
          })
       .value_or(e);
 }
@@ -496,6 +548,59 @@ std::vector<GiNaC::ex> coefficients_in(const GiNaC::ex& e, const std::vector<GiN
   for (const auto& [mono, c] : rows) {
     const GiNaC::ex cc = c.expand();
     if (!cc.is_zero()) out.push_back(cc);
+  }
+  return out;
+}
+
+namespace {
+
+// An upper bound of e's total degree in vars, read off its unexpanded structure; -1 when e is
+// not a polynomial in them (a var under a function, a root, a negative power).
+int total_degree(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars) {
+  if (GiNaC::is_a<GiNaC::symbol>(e))
+    return std::any_of(vars.begin(), vars.end(), [&](const GiNaC::symbol& v) { return e.is_equal(v); }) ? 1 : 0;
+  if (GiNaC::is_a<GiNaC::numeric>(e)) return 0;
+  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    int d = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const int di = total_degree(e.op(i), vars);
+      if (di < 0) return -1;
+      d = GiNaC::is_a<GiNaC::add>(e) ? std::max(d, di) : d + di;
+    }
+    return d;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    const int db = total_degree(e.op(0), vars);
+    if (db <= 0) return db < 0 || depends_on(e.op(1), vars) ? -1 : 0;
+    if (!e.op(1).info(GiNaC::info_flags::posint)) return -1;
+    return db * GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_int();
+  }
+  return depends_on(e, vars) ? -1 : 0;
+}
+
+}  // namespace
+
+std::optional<std::vector<GiNaC::ex>> taylor_pieces(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars,
+                                                    int max_degree) {
+  GiNaC::exmap zero;
+  for (const auto& v : vars) zero[v] = 0;
+  const int degree = total_degree(e, vars);
+  if (degree < 0 || degree > max_degree) return std::nullopt;
+  std::vector<GiNaC::ex> out;
+  // Derivatives of order k over the multisets v_a <= v_b <= ...: (expression, last index).
+  std::vector<std::pair<GiNaC::ex, std::size_t>> level{{e, 0}};
+  for (int k = 0; k <= max_degree && !level.empty(); ++k) {
+    std::vector<std::pair<GiNaC::ex, std::size_t>> next;
+    for (const auto& [d, from] : level) {
+      const GiNaC::ex at0 = d.subs(zero, GiNaC::subs_options::no_pattern);
+      if (!at0.is_zero()) out.push_back(at0);
+      if (k == max_degree) continue;
+      for (std::size_t a = from; a < vars.size(); ++a) {
+        const GiNaC::ex da = d.diff(vars[a]);
+        if (!da.is_zero()) next.emplace_back(da, a);
+      }
+    }
+    level = std::move(next);
   }
   return out;
 }

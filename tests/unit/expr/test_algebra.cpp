@@ -2,6 +2,8 @@
 #include "helpers.hpp"
 #include "idapbc/expr/tex_name.hpp"
 
+#include <algorithm>
+
 using namespace idapbc;
 
 TEST(Vanishes, SymbolicAndTrig) {
@@ -90,4 +92,54 @@ TEST(Algebra, ZeroEvidence) {
   EXPECT_EQ(expr::zero_evidence(GiNaC::ex(0)), Evidence::symbolic);
   EXPECT_FALSE(expr::zero_evidence(x - y));
   EXPECT_FALSE(expr::zero_evidence(GiNaC::sin(x) - x));
+}
+
+// Square roots: the normal form takes sqrt(x) as a symbol s; with s^2 = x the identities that
+// need it (a rationalized denominator) are proved, nested roots included. Roots of different
+// bases stay unrelated (at most numeric evidence), and a nonzero is never called zero.
+TEST(Algebra, ZeroEvidenceWithSquareRoots) {
+  GiNaC::symbol x("x"), y("y");
+  const GiNaC::ex s = GiNaC::sqrt(x);
+  EXPECT_EQ(expr::zero_evidence(1 / (1 + s) - (1 - s) / (1 - x)), Evidence::symbolic);
+  EXPECT_EQ(expr::zero_evidence(GiNaC::pow(x, GiNaC::numeric(3, 2)) / (x + s) - x / (s + 1)), Evidence::symbolic);
+  const GiNaC::ex r = GiNaC::sqrt(y + s);  // sqrt(y + sqrt(x)): r^2 = y + s, s^2 = x
+  EXPECT_EQ(expr::zero_evidence((r * r * r - y * r) * (r * r * r - y * r) - x * (y + s)), Evidence::symbolic);
+  EXPECT_EQ(expr::zero_evidence(1 / (r - 1) - (r + 1) / (y + s - 1)), Evidence::symbolic);
+  // sqrt(x y) = sqrt(x) sqrt(y) holds at the (positive) test points, not for all x, y.
+  EXPECT_EQ(expr::zero_evidence(GiNaC::sqrt(x * y) - s * GiNaC::sqrt(y)), Evidence::numeric);
+  EXPECT_FALSE(expr::zero_evidence(1 / (1 + s) - (1 + s) / (1 - x)));
+  EXPECT_FALSE(expr::zero_evidence(r * r * r - y * r - x));
+  EXPECT_FALSE(expr::zero_evidence(s * s * s - x));
+}
+
+// Taylor pieces of a polynomial in the momenta: free of them, and all zero iff it is zero.
+TEST(Algebra, TaylorPieces) {
+  GiNaC::symbol q("q"), p1("p1"), p2("p2");
+  const std::vector<GiNaC::symbol> p{p1, p2};
+  auto free_of_p = [&](const std::vector<GiNaC::ex>& v) {
+    for (const auto& e : v)
+      if (e.has(p1) || e.has(p2)) return false;
+    return true;
+  };
+  // Unexpanded, with coefficients that are no polynomials in q.
+  const GiNaC::ex e = GiNaC::pow(p1 + GiNaC::sin(q) * p2, 2) / (1 + q) + p1 * GiNaC::cos(q) + GiNaC::exp(q);
+  auto pieces = expr::taylor_pieces(e, p, 2);
+  ASSERT_TRUE(pieces);
+  EXPECT_TRUE(free_of_p(*pieces));
+  // e(0) = exp q; d/dp1 = cos q; d2/dp1^2 = 2/(1 + q); d2/dp1dp2 = 2 sin q/(1 + q); d2/dp2^2 = 2 sin^2 q/(1 + q).
+  EXPECT_EQ(pieces->size(), 5u);
+  // A zero quadratic written as a nonzero-looking one: every piece vanishes.
+  const GiNaC::ex z = GiNaC::pow(p1 + q * p2, 2) - p1 * p1 - 2 * q * p1 * p2 - q * q * p2 * p2;
+  auto zp = expr::taylor_pieces(z, p, 2);
+  ASSERT_TRUE(zp);
+  for (const auto& piece : *zp) EXPECT_TRUE(expr::vanishes(piece)) << piece;
+  // One wrong coefficient: a piece does not vanish.
+  auto wp = expr::taylor_pieces(z + p2 / (1 + q * q), p, 2);
+  ASSERT_TRUE(wp);
+  EXPECT_TRUE(std::any_of(wp->begin(), wp->end(), [](const GiNaC::ex& x) { return !expr::vanishes(x); }));
+  // Not a polynomial of degree <= 2 in p: no pieces.
+  EXPECT_FALSE(expr::taylor_pieces(p1 / (1 + p2), p, 2));
+  EXPECT_FALSE(expr::taylor_pieces(GiNaC::sin(p1) + q, p, 2));
+  EXPECT_FALSE(expr::taylor_pieces(p1 * p1 * p2 + q, p, 2));
+  EXPECT_TRUE(expr::taylor_pieces(p1 * p1 * p2 + q, p, 3));
 }

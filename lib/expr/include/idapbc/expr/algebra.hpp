@@ -57,6 +57,13 @@ GiNaC::ex split_positive_powers(const GiNaC::ex& e, const std::vector<GiNaC::sym
 // coefficients are whatever is free of vars): e vanishes identically iff all of them do.
 std::vector<GiNaC::ex> coefficients_in(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars);
 
+// The pieces of e that vanish iff e does, when e is a polynomial of total degree at most
+// `max_degree` in `vars` (by its structure, unexpanded): e and its partial derivatives up to
+// that order, each at vars = 0 (the Taylor coefficients). Each is free of vars and smaller
+// than e, so cheaper to bring to a normal form. nullopt when e is not such a polynomial.
+std::optional<std::vector<GiNaC::ex>> taylor_pieces(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars,
+                                                    int max_degree);
+
 // The values t0 of the symbol t (rational in the parameters) for which the polynomial
 // identity e(t0) = 0 holds in the variables `vars`: the roots of the linear factors of the gcd
 // of e's coefficients (as a polynomial in vars). Empty when none is found.

@@ -1,0 +1,49 @@
+// Linear algebra over rational functions (linear.hpp): the determinant with the rows cleared
+// of their denominators equals GiNaC's, checked by subtraction, on matrices with fractions,
+// roots and trigonometric entries, singular ones included.
+#include <gtest/gtest.h>
+
+#include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/linear.hpp"
+
+namespace idapbc {
+namespace {
+
+GiNaC::matrix of(const std::vector<std::vector<GiNaC::ex>>& rows) {
+  GiNaC::matrix m(static_cast<unsigned>(rows.size()), static_cast<unsigned>(rows.front().size()));
+  for (unsigned i = 0; i < m.rows(); ++i)
+    for (unsigned j = 0; j < m.cols(); ++j) m(i, j) = rows[i][j];
+  return m;
+}
+
+TEST(LinearAlgebra, DeterminantEqualsGinacs) {
+  GiNaC::symbol x("x"), y("y"), c("c");
+  const GiNaC::ex s = GiNaC::sqrt(2 * x + 1);
+  const std::vector<GiNaC::matrix> cases = {
+      of({{1 / (x + 1), y / (x - c)}, {s, x * y / (y + 1)}}),
+      of({{GiNaC::sin(x) / (1 + c), GiNaC::cos(x), 0},
+          {1 / s, x / (y + 1), c},
+          {GiNaC::exp(x), 1 / (x * x + 1), GiNaC::sin(x) * GiNaC::cos(x) / (y - 2)}}),
+      of({{x / (y + 1), 3, 1 / (c + 1), 0},
+          {0, y, 0, 1 / x},
+          {1 / (x + 1), 0, c * s, 2},
+          {5, 1 / (y - x), 0, x}}),
+  };
+  for (const auto& m : cases) {
+    const GiNaC::ex d = expr::determinant(m);
+    EXPECT_TRUE(expr::vanishes(d - m.determinant())) << d;
+    EXPECT_FALSE(expr::vanishes(d));
+  }
+}
+
+TEST(LinearAlgebra, SingularAndTrivialMatrices) {
+  GiNaC::symbol x("x"), y("y");
+  // Row 2 = row 1 times (x + 1)/y: the determinant is 0, exactly.
+  const GiNaC::matrix m = of({{1 / (x + 1), y / (x - 1)}, {1 / y, (x + 1) / (x - 1)}});
+  EXPECT_TRUE(expr::determinant(m).is_zero()) << expr::determinant(m);
+  EXPECT_TRUE(expr::vanishes(expr::determinant(of({{x / y}})) - x / y));
+  EXPECT_TRUE(expr::determinant(of({{0, 0}, {x, 1 / y}})).is_zero());
+}
+
+}  // namespace
+}  // namespace idapbc
