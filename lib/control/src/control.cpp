@@ -107,15 +107,20 @@ constexpr std::size_t kSymbolicNodes = 2000;
 // evidence only the normal form is tried here (it may give symbolic evidence, as a check of
 // its own would), else the general law's numeric evidence stands. The certificate is as strong
 // as one check of its own, at less cost.
-// `split`: symbols the residual is a quadratic polynomial in (the momenta): each row is tested
-// through its Taylor coefficients in them (expr::taylor_pieces), which vanish iff the row does
-// and are free of them, so that each normal form is smaller (a row's costs far more).
+// `split`: symbols the residual is a quadratic polynomial in (the momenta): each row small
+// enough for a normal form is tested through its Taylor coefficients in them
+// (expr::taylor_pieces), which vanish iff the row does and are free of them, so that each
+// normal form is smaller (a row's costs far more).
 void verify(Law& c, const matrix& residual, const Deadline& deadline, const Law* general,
             const std::vector<GiNaC::symbol>& split) {
   std::vector<ex> rows;
   for (unsigned i = 0; i < residual.rows(); ++i) {
     const ex r = residual(i, 0);
-    auto pieces = split.empty() ? std::nullopt : expr::taylor_pieces(r, split, 2);
+    // A row too large for a normal form stays whole (the numeric test only, as rows_zero_evidence
+    // decides by size): its pieces' normal forms would cost far more than that test.
+    auto pieces = split.empty() || expr::tree_size(r, kSymbolicNodes) >= kSymbolicNodes
+                      ? std::nullopt
+                      : expr::taylor_pieces(r, split, 2);
     if (!pieces) {
       rows.push_back(r);
       continue;
