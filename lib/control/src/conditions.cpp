@@ -152,7 +152,7 @@ Analysis analyse(const Shaping& s, const GiNaC::matrix* Md, const std::vector<Gi
     if (!p.Md.empty()) {
       GiNaC::matrix M(static_cast<unsigned>(p.Md.size()), static_cast<unsigned>(p.Md.size()));
       for (unsigned i = 0; i < M.rows(); ++i)
-        for (unsigned j = 0; j < M.cols(); ++j) M(i, j) = p.Md[i][j];
+        for (unsigned j = 0; j < M.cols(); ++j) M(i, j) = GiNaC::normal(p.Md[i][j]);
       for (unsigned r = 1; r <= M.rows(); ++r) {
         GiNaC::matrix L(r, r);
         for (unsigned i = 0; i < r; ++i)
@@ -210,7 +210,7 @@ Analysis analyse(const Shaping& s, const GiNaC::matrix* Md, const std::vector<Gi
       for (unsigned j = 0; j < n; ++j) {
         ex b = p.HE[order[i]][order[j]];
         for (unsigned l = 0; l < k; ++l) b += a[l] * p.Hxi[l][order[i]][order[j]];
-        Bb(k + i, k + j) = b;
+        Bb(k + i, k + j) = GiNaC::normal(b);  // once, not in every minor that holds it
       }
     }
     const int sign = k % 2 == 0 ? 1 : -1;

@@ -268,15 +268,22 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
   return GiNaC::collect_common_factors(num) / den;
 }
 
+// The symbols standing for sin a and cos a, one pair per argument a, shared by the
+// coefficients of one expression (so that FactorCache, keyed by bases in these symbols, is
+// shared too).
+using TrigSymbols = std::map<ex, std::pair<GiNaC::symbol, GiNaC::symbol>, GiNaC::ex_is_less>;
+
 // e as one fraction in the sines and cosines of its arguments, numerator and denominator
 // reduced by sin^2 + cos^2 = 1 (at most linear in each sine).
-ex trig_rational(const ex& e, FactorCache& cache) {
+ex trig_rational(const ex& e, TrigSymbols& symbols, FactorCache& cache) {
   GiNaC::exset args;
   trig_calls(e, args);
   SinCos sc;
   GiNaC::exmap to, back;
   for (const ex& a : args) {
-    GiNaC::symbol s, c;
+    auto it = symbols.find(a);
+    if (it == symbols.end()) it = symbols.emplace(a, std::make_pair(GiNaC::symbol(), GiNaC::symbol())).first;
+    const auto& [s, c] = it->second;
     sc.emplace_back(s, c);
     to[GiNaC::sin(a)] = s, to[GiNaC::cos(a)] = c;
     back[s] = GiNaC::sin(a), back[c] = GiNaC::cos(a);
@@ -342,8 +349,9 @@ ex collected_trig_rational(const ex& e0) {
   GiNaC::lst vars;
   for (const ex& x : syms)
     if (e.is_polynomial(x) && !in_trig(x)) vars.append(x);
+  TrigSymbols symbols;
   FactorCache cache;
-  if (vars.nops() == 0) return trig_rational(e, cache).subs(back, GiNaC::subs_options::no_pattern);
+  if (vars.nops() == 0) return trig_rational(e, symbols, cache).subs(back, GiNaC::subs_options::no_pattern);
   const ex c = GiNaC::collect(e.expand(), vars, true);
   const auto is_mono = [&](const ex& f) {
     for (const ex& v : vars)
@@ -362,7 +370,7 @@ ex collected_trig_rational(const ex& e0) {
     groups[mono] += coeff;
   }
   ex out = 0;
-  for (const auto& [mono, coeff] : groups) out += mono * trig_rational(coeff, cache);
+  for (const auto& [mono, coeff] : groups) out += mono * trig_rational(coeff, symbols, cache);
   return out.subs(back, GiNaC::subs_options::no_pattern);
 }
 
