@@ -41,12 +41,24 @@ target_link_libraries(idapbc_cas_shared INTERFACE PkgConfig::GINAC PkgConfig::CL
 find_library(IDAPBC_GINAC_A NAMES libginac.a)
 find_library(IDAPBC_CLN_A NAMES libcln.a)
 find_library(IDAPBC_GMP_A NAMES libgmp.a)
+find_library(IDAPBC_YAML_A NAMES libyaml-cpp.a)
 add_library(idapbc_cas_cli INTERFACE)
+# Start-up and speed: the CLI also links libstdc++, libgcc and yaml-cpp statically, and fmt is
+# used header-only everywhere (Debian ships no archive of it), so that only libc and libm are
+# loaded at start-up (idapbc --version: 5.6 -> 4.4 ms); calls into libstdc++ (dynamic_cast,
+# operator new, which GiNaC makes all the time) then need no PLT either: 6-10% faster solves.
+# Not under the sanitizers, whose runtime must replace libstdc++'s operator new.
+set(IDAPBC_CLI_STATIC_RUNTIME OFF)
 if(IDAPBC_STATIC_CAS AND NOT IDAPBC_FUZZ AND IDAPBC_GINAC_A AND IDAPBC_CLN_A AND IDAPBC_GMP_A)
   target_link_libraries(idapbc_cas_cli INTERFACE ${IDAPBC_GINAC_A} ${IDAPBC_CLN_A} ${IDAPBC_GMP_A}
                         ${CMAKE_DL_LIBS})
   target_link_options(idapbc_cas_cli INTERFACE -no-pie)
   message(STATUS "idapbc: the CLI links GiNaC, CLN and GMP statically (non-PIE)")
+  if(NOT IDAPBC_SANITIZE AND IDAPBC_YAML_A)
+    target_link_options(idapbc_cas_cli INTERFACE -static-libstdc++ -static-libgcc)
+    set(IDAPBC_CLI_STATIC_RUNTIME ON)
+    message(STATUS "idapbc: the CLI links libstdc++, libgcc and yaml-cpp statically")
+  endif()
 else()
   target_link_libraries(idapbc_cas_cli INTERFACE idapbc_cas_shared)
 endif()
@@ -54,6 +66,10 @@ if(TARGET yaml-cpp::yaml-cpp)
   set(IDAPBC_YAML yaml-cpp::yaml-cpp)
 else()
   set(IDAPBC_YAML yaml-cpp)
+endif()
+if(IDAPBC_CLI_STATIC_RUNTIME)
+  # The archive for a consumer with IDAPBC_STATIC_RUNTIME set (the CLI), else the shared library.
+  set(IDAPBC_YAML "$<IF:$<BOOL:$<TARGET_PROPERTY:IDAPBC_STATIC_RUNTIME>>,${IDAPBC_YAML_A},${IDAPBC_YAML}>")
 endif()
 
 add_library(idapbc_warnings INTERFACE)
@@ -75,7 +91,7 @@ function(idapbc_stage name)
 endfunction()
 
 idapbc_stage(core SOURCES lib/core/src/error.cpp lib/core/src/cli_errors.cpp lib/core/src/suggest.cpp
-             DEPS fmt::fmt)
+             DEPS fmt::fmt-header-only)
 idapbc_stage(expr SOURCES lib/expr/src/symbol_table.cpp lib/expr/src/parse.cpp
              lib/expr/src/algebra.cpp lib/expr/src/tex_name.cpp lib/expr/src/print.cpp
              lib/expr/src/trig.cpp lib/expr/src/cse.cpp lib/expr/src/compile.cpp
@@ -114,7 +130,8 @@ add_executable(idapbc apps/idapbc/main.cpp apps/idapbc/batch.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(idapbc PRIVATE idapbc::pipeline idapbc_cas_cli CLI11::CLI11 Threads::Threads idapbc_warnings)
 target_compile_definitions(idapbc PRIVATE IDAPBC_VERSION="${PROJECT_VERSION}")
-set_target_properties(idapbc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/apps/idapbc)
+set_target_properties(idapbc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/apps/idapbc
+                                        IDAPBC_STATIC_RUNTIME ${IDAPBC_CLI_STATIC_RUNTIME})
 
 if(IDAPBC_FUZZ)
   add_subdirectory(fuzz)
