@@ -248,9 +248,14 @@ void pair_integrals(const Operator& op, const std::vector<symbol>& x, const Dead
       bool done = false;
       if (closed && !back.empty()) {
         if (auto r = ode_first_integral(1, Fc, x[i], x[j])) {
+          // phi in the original variables can be large: each derivative after a deadline check.
+          deadline.check();
           ex phi = r->value.subs(back, GiNaC::subs_options::no_pattern);
           std::vector<ex> lam;
-          for (const auto& v : x) lam.push_back(phi.diff(v));
+          for (const auto& v : x) {
+            deadline.check();
+            lam.push_back(phi.diff(v));
+          }
           out.push_back({phi, "reduction on " + names + " = (c - B)/A, then closed pair (" +
                                   x[i].get_name() + ", " + x[j].get_name() + "): " + r->method, lam});
           pair_found.push_back(phi);
