@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <random>
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/zero_rows.hpp"
@@ -156,30 +158,21 @@ Kinetic kinetic_matching(const model::Model& m) {
   return k;
 }
 
-std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& substitution,
-                                      std::vector<GiNaC::symbol>* free) {
-  // Gauss-Jordan elimination on [A | b] with the substitution, in the order of
-  // the alphas: the pivot columns are the first independent ones and the free
-  // alphas are 0 (the particular solution lsolve gives). Pivots are tested
-  // with zero_evidence (a nonzero is rejected numerically first) and the
-  // smallest nonzero entry of the column is taken.
-  const unsigned na = static_cast<unsigned>(k.alpha.size());
-  std::vector<std::vector<ex>> rows;
-  for (unsigned r = 0; r < k.A.rows(); ++r) {
-    std::vector<ex> row;
-    bool zero = true;
-    for (unsigned l = 0; l < na; ++l) {
-      row.push_back(GiNaC::normal(k.A(r, l).subs(substitution, GiNaC::subs_options::no_pattern)));
-      zero = zero && row.back().is_zero();
-    }
-    row.push_back(GiNaC::normal(k.b(r, 0).subs(substitution, GiNaC::subs_options::no_pattern)));
-    zero = zero && row.back().is_zero();
-    if (!zero) rows.push_back(std::move(row));
-  }
-  GiNaC::exmap sol;
-  for (const auto& a : k.alpha) sol[a] = 0;
-  std::size_t rank = 0;
+namespace {
+
+// The solution of [A | b]: the pivot columns in order and the values of their alphas when the
+// free alphas are 0.
+struct Echelon {
   std::vector<unsigned> pivots;
+  std::vector<ex> values;
+};
+
+// Gauss-Jordan elimination with a normal form at each step. Pivots are tested with
+// zero_evidence (a nonzero is rejected numerically first) and the smallest nonzero entry of the
+// column is taken. nullopt: no solution.
+std::optional<Echelon> rational_echelon(std::vector<std::vector<ex>> rows, unsigned na) {
+  Echelon out;
+  std::size_t rank = 0;
   for (unsigned c = 0; c < na && rank < rows.size(); ++c) {
     int best = -1;
     std::size_t best_size = 0;
@@ -208,7 +201,7 @@ std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& subs
       for (unsigned j = c + 1; j <= na; ++j)
         if (!rows[rank][j].is_zero()) rows[r][j] = GiNaC::normal(rows[r][j] - f * rows[rank][j]);
     }
-    pivots.push_back(c);
+    out.pivots.push_back(c);
     ++rank;
   }
   // Rows without a pivot must read 0 = 0.
@@ -216,10 +209,152 @@ std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& subs
     for (unsigned j = 0; j <= na; ++j)
       if (!rows[r][j].is_zero() && !expr::vanishes(rows[r][j])) return std::nullopt;
   // Pivot rows: alpha_c + sum_free (...) alpha_free = b, with the free alphas 0.
-  for (std::size_t r = 0; r < rank; ++r) sol[k.alpha[pivots[r]]] = rows[r][na];
+  for (std::size_t r = 0; r < rank; ++r) out.values.push_back(rows[r][na]);
+  return out;
+}
+
+using Dense = std::vector<std::vector<double>>;
+
+// The rows' values at a point (every symbol a fixed pseudo-random number in [0.3, 2.3]); nullopt
+// when an entry has no finite real value there (an unknown function left, a pole).
+std::optional<Dense> values_at_a_point(const std::vector<std::vector<ex>>& rows, unsigned seed) {
+  GiNaC::exset symbols;
+  for (const auto& row : rows)
+    for (const auto& e : row)
+      for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it)) symbols.insert(*it);
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> pick(300, 2300);
+  GiNaC::exmap point;
+  for (const auto& x : symbols) point[x] = GiNaC::numeric(pick(rng), 1000);
+  Dense out;
+  for (const auto& row : rows) {
+    out.emplace_back();
+    for (const auto& e : row) {
+      const auto v = e.is_zero() ? std::optional<double>(0) : expr::evaluate(e, point);
+      if (!v || !std::isfinite(*v)) return std::nullopt;
+      out.back().push_back(*v);
+    }
+  }
+  return out;
+}
+
+// The pivot structure of [A | b] from its values at a point: forward elimination in the order
+// of the columns (the largest entry of a column as its pivot), so the pivot columns are the
+// first independent ones, as in the symbolic elimination. `rows[k]` is the row that gave the
+// pivot of `cols[k]`. nullopt when the values say the system has no solution (the symbolic
+// elimination then decides).
+struct PivotStructure {
+  std::vector<unsigned> cols;
+  std::vector<std::size_t> rows;
+};
+std::optional<PivotStructure> pivot_structure(Dense a, unsigned na) {
+  double scale = 0;
+  for (const auto& r : a)
+    for (double v : r) scale = std::max(scale, std::abs(v));
+  const double tol = 1e-9 * std::max(scale, 1.0);
+  std::vector<std::size_t> order(a.size());
+  for (std::size_t r = 0; r < a.size(); ++r) order[r] = r;
+  PivotStructure out;
+  std::size_t rank = 0;
+  for (unsigned c = 0; c < na && rank < a.size(); ++c) {
+    std::size_t best = rank;
+    for (std::size_t r = rank; r < a.size(); ++r)
+      if (std::abs(a[order[r]][c]) > std::abs(a[order[best]][c])) best = r;
+    if (std::abs(a[order[best]][c]) <= tol) continue;
+    std::swap(order[rank], order[best]);
+    const auto& p = a[order[rank]];
+    for (std::size_t r = rank + 1; r < a.size(); ++r) {
+      auto& row = a[order[r]];
+      const double f = row[c] / p[c];
+      for (unsigned j = c; j <= na; ++j) row[j] -= f * p[j];
+    }
+    out.cols.push_back(c);
+    out.rows.push_back(order[rank]);
+    ++rank;
+  }
+  for (std::size_t r = rank; r < a.size(); ++r)
+    if (std::abs(a[order[r]][na]) > tol) return std::nullopt;
+  return out;
+}
+
+// The alphas of the pivot columns from the square system of the pivot rows (the free alphas 0),
+// by Gaussian elimination and back substitution in the order the values gave, whose pivots are
+// nonzero at that point and so nonzero. Checked on every row at a second point; nullopt when
+// that fails (the full elimination then decides).
+std::optional<Echelon> square_echelon(const std::vector<std::vector<ex>>& rows, unsigned na) {
+  const auto values = values_at_a_point(rows, 12345);
+  if (!values) return std::nullopt;
+  const auto st = pivot_structure(*values, na);
+  if (!st) return std::nullopt;
+  const std::size_t r = st->cols.size();
+  std::vector<std::vector<ex>> S(r);
+  for (std::size_t i = 0; i < r; ++i) {
+    for (unsigned c : st->cols) S[i].push_back(rows[st->rows[i]][c]);
+    S[i].push_back(rows[st->rows[i]][na]);
+  }
+  for (std::size_t k = 0; k < r; ++k)
+    for (std::size_t i = k + 1; i < r; ++i) {
+      if (S[i][k].is_zero()) continue;
+      const ex f = GiNaC::normal(S[i][k] / S[k][k]);
+      S[i][k] = 0;
+      for (std::size_t j = k + 1; j <= r; ++j)
+        if (!S[k][j].is_zero()) S[i][j] = GiNaC::normal(S[i][j] - f * S[k][j]);
+    }
+  std::vector<ex> x(r);
+  for (std::size_t k = r; k-- > 0;) {
+    ex v = S[k][r];
+    for (std::size_t j = k + 1; j < r; ++j)
+      if (!S[k][j].is_zero()) v -= S[k][j] * x[j];
+    x[k] = GiNaC::normal(v / S[k][k]);
+  }
+
+  // Every row (the ones left out too) at another point.
+  std::vector<std::vector<ex>> residual;
+  for (const auto& row : rows) {
+    ex e = -row[na];
+    for (std::size_t k = 0; k < r; ++k) e += row[st->cols[k]] * x[k];
+    residual.push_back({e});
+  }
+  const auto check = values_at_a_point(residual, 54321);
+  if (!check) return std::nullopt;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    double size = std::abs((*values)[i][na]);
+    for (double v : (*values)[i]) size = std::max(size, std::abs(v));
+    if (std::abs((*check)[i][0]) > 1e-8 * std::max(size, 1.0)) return std::nullopt;
+  }
+  return Echelon{st->cols, x};
+}
+
+}  // namespace
+
+std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& substitution,
+                                      std::vector<GiNaC::symbol>* free) {
+  // [A | b] with the substitution, in the order of the alphas: the pivot columns are the first
+  // independent ones and the free alphas are 0 (the particular solution lsolve gives).
+  const unsigned na = static_cast<unsigned>(k.alpha.size());
+  std::vector<std::vector<ex>> rows;
+  for (unsigned r = 0; r < k.A.rows(); ++r) {
+    std::vector<ex> row;
+    bool zero = true;
+    for (unsigned l = 0; l < na; ++l) {
+      row.push_back(GiNaC::normal(k.A(r, l).subs(substitution, GiNaC::subs_options::no_pattern)));
+      zero = zero && row.back().is_zero();
+    }
+    row.push_back(GiNaC::normal(k.b(r, 0).subs(substitution, GiNaC::subs_options::no_pattern)));
+    zero = zero && row.back().is_zero();
+    if (!zero) rows.push_back(std::move(row));
+  }
+  // The square system the values at a point single out, else the whole elimination.
+  std::optional<Echelon> ech = square_echelon(rows, na);
+  if (!ech) ech = rational_echelon(rows, na);
+  if (!ech) return std::nullopt;
+  GiNaC::exmap sol;
+  for (const auto& a : k.alpha) sol[a] = 0;
+  for (std::size_t r = 0; r < ech->pivots.size(); ++r) sol[k.alpha[ech->pivots[r]]] = ech->values[r];
   if (free)
     for (unsigned c = 0; c < na; ++c)
-      if (std::find(pivots.begin(), pivots.end(), c) == pivots.end()) free->push_back(k.alpha[c]);
+      if (std::find(ech->pivots.begin(), ech->pivots.end(), c) == ech->pivots.end()) free->push_back(k.alpha[c]);
   GiNaC::matrix J = GiNaC::ex_to<GiNaC::matrix>(GiNaC::ex(k.J2).subs(sol, GiNaC::subs_options::no_pattern));
   for (unsigned i = 0; i < J.rows(); ++i)
     for (unsigned j = 0; j < J.cols(); ++j) J(i, j) = GiNaC::normal(J(i, j));
