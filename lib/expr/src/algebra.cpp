@@ -125,6 +125,9 @@ GiNaC::ex normal_form(const GiNaC::ex& e) {
            GiNaC::ex n = GiNaC::normal(e);
            if (n.is_zero()) return n;
            if (zero_by_roots(n)) return GiNaC::ex(0);
+           // exp(c log a) = a^c and a^b a^c = a^(b + c), identities of the principal power: a form
+           // such as a^(k2/k1) exp(-k2 log(a)/k1) - 1 is zero only once they are applied.
+           if (n.has(GiNaC::exp(GiNaC::wild())) && GiNaC::normal(exp_to_power(n)).is_zero()) return GiNaC::ex(0);
            if (!n.has(GiNaC::sin(GiNaC::wild())) && !n.has(GiNaC::cos(GiNaC::wild())) &&
                !n.has(GiNaC::tan(GiNaC::wild())))
              return n;

@@ -112,6 +112,15 @@ TEST(Algebra, ZeroEvidenceWithSquareRoots) {
   EXPECT_FALSE(expr::zero_evidence(s * s * s - x));
 }
 
+// exp(c log a) = a^c (the principal power) is used: such a zero is proved, not only sampled.
+TEST(Algebra, ZeroEvidenceWithExpOfLog) {
+  GiNaC::symbol a("a"), k("k"), m("m");
+  const GiNaC::ex e = GiNaC::pow(a, k / m) * GiNaC::exp(-k * GiNaC::log(a) / m);
+  EXPECT_EQ(expr::zero_evidence(e - 1), Evidence::symbolic);
+  EXPECT_EQ(expr::zero_evidence(a * e * k - a * k), Evidence::symbolic);
+  EXPECT_FALSE(expr::zero_evidence(GiNaC::pow(a, k / m) * GiNaC::exp(k * GiNaC::log(a) / m) - 1));
+}
+
 // Taylor pieces of a polynomial in the momenta: free of them, and all zero iff it is zero.
 TEST(Algebra, TaylorPieces) {
   GiNaC::symbol q("q"), p1("p1"), p2("p2");
