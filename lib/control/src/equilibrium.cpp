@@ -271,9 +271,7 @@ void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC
   e.grad_verified_by = Evidence::symbolic;
   for (const auto& xi : x) {
     deadline.check();
-    // No normal form here: zero_evidence rejects a nonzero numerically first and brings a
-    // zero to its normal form itself.
-    ex g = at_for_numbers(H_d.diff(xi), point);
+    ex g = at(H_d.diff(xi), point);
     if (const auto ev = expr::zero_evidence(g)) {
       if (*ev == Evidence::numeric && e.grad_verified_by == Evidence::symbolic) e.grad_verified_by = Evidence::numeric;
       continue;
