@@ -127,29 +127,36 @@ bool has_trig_square(const ex& e, bool of_sin) {
   return false;
 }
 
-struct TrigShorter : GiNaC::map_function {
-  ex operator()(const ex& x) override { return trig_shorter(x); }
-};
-
 // Bottom up: every sum with sines and cosines in it written with sin^2 = 1 - cos^2 (or
 // cos^2 = 1 - sin^2), expanded and its common factors collected, when that prints shorter.
-ex trig_shorter(const ex& e) {
-  if (e.nops() == 0) return e;
-  TrigShorter again;
-  ex r = e.map(again);
-  if (!GiNaC::is_a<GiNaC::add>(r) || expr::tree_size(r, 800) >= 800) return r;
-  // Compared by tree size (printing every subtree at every level would be quadratic); the
-  // final choice among whole forms is by printed length (shortest).
-  ex best = r;
-  std::size_t size = expr::tree_size(r);
-  for (bool to_cos : {true, false}) {
-    if (!has_trig_square(r, to_cos)) continue;
-    auto c = expr::cas_attempt([&] { return GiNaC::collect_common_factors(pythagorean(r, to_cos).expand()); });
-    if (!c) continue;
-    const std::size_t l = expr::tree_size(*c);
-    if (l < size) best = *c, size = l;
+// Each distinct subexpression once (a controller repeats its denominators many times).
+struct TrigShorter : GiNaC::map_function {
+  std::map<ex, ex, GiNaC::ex_is_less> done;
+  ex operator()(const ex& e) override {
+    if (e.nops() == 0) return e;
+    if (auto it = done.find(e); it != done.end()) return it->second;
+    const ex r = e.map(*this);
+    ex best = r;
+    if (GiNaC::is_a<GiNaC::add>(r) && expr::tree_size(r, 800) < 800) {
+      // Compared by tree size (printing every subtree at every level would be quadratic); the
+      // final choice among whole forms is by printed length (shortest).
+      std::size_t size = expr::tree_size(r);
+      for (bool to_cos : {true, false}) {
+        if (!has_trig_square(r, to_cos)) continue;
+        auto c = expr::cas_attempt([&] { return GiNaC::collect_common_factors(pythagorean(r, to_cos).expand()); });
+        if (!c) continue;
+        const std::size_t l = expr::tree_size(*c);
+        if (l < size) best = *c, size = l;
+      }
+    }
+    done.emplace(e, best);
+    return best;
   }
-  return best;
+};
+
+ex trig_shorter(const ex& e) {
+  TrigShorter shorter;
+  return shorter(e);
 }
 
 void trig_calls(const ex& e, GiNaC::exset& args) {

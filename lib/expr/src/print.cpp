@@ -179,8 +179,15 @@ class Printer {
       }
       return context > kAdd ? paren(s) : s;
     }
-    if (GiNaC::is_a<GiNaC::mul>(e)) return product(e, context);
-    if (GiNaC::is_a<GiNaC::power>(e)) return power(e, context);
+    if (GiNaC::is_a<GiNaC::mul>(e) || GiNaC::is_a<GiNaC::power>(e)) {
+      // Products and powers recur (a controller's denominators): each printed once per context.
+      if (!memo_) return GiNaC::is_a<GiNaC::mul>(e) ? product(e, context) : power(e, context);
+      auto key = std::make_pair(e, context);
+      if (auto it = body_memo_.find(key); it != body_memo_.end()) return it->second;
+      std::string out = GiNaC::is_a<GiNaC::mul>(e) ? product(e, context) : power(e, context);
+      body_memo_.emplace(std::move(key), out);
+      return out;
+    }
     if (GiNaC::is_a<GiNaC::numeric>(e)) return number(GiNaC::ex_to<GiNaC::numeric>(e), context);
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
       const std::string& n = GiNaC::ex_to<GiNaC::symbol>(e).get_name();
@@ -376,6 +383,13 @@ class Printer {
   SignMemo* memo_;  // shared by the printers of one print call, if any
   const TexNames* names_ = nullptr;
   std::map<GiNaC::ex, std::vector<std::pair<bool, std::string>>, GiNaC::ex_is_less> terms_memo_;
+  struct KeyLess {
+    bool operator()(const std::pair<GiNaC::ex, int>& a, const std::pair<GiNaC::ex, int>& b) const {
+      if (a.second != b.second) return a.second < b.second;
+      return GiNaC::ex_is_less()(a.first, b.first);
+    }
+  };
+  std::map<std::pair<GiNaC::ex, int>, std::string, KeyLess> body_memo_;
 };
 
 bool add_leads_with_minus(const GiNaC::ex& e, SignMemo* memo) {
