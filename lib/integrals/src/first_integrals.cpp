@@ -24,7 +24,8 @@ using GiNaC::symbol;
 // Numeric rank of rows of expressions evaluated at a few random points (three where all
 // of them are real and finite: (x3 - 2*x1)^b is not at most points, and a rank of 0 from
 // no point at all is wrong).
-std::size_t numeric_rank(const std::vector<std::vector<ex>>& rows, const std::vector<symbol>& x) {
+std::size_t numeric_rank(const std::vector<std::vector<ex>>& rows, const std::vector<symbol>& x,
+                         const Deadline* deadline = nullptr) {
   if (rows.empty()) return 0;
   std::mt19937 rng(4242);
   std::uniform_real_distribution<double> pick(0.3, 1.7);
@@ -44,6 +45,7 @@ std::size_t numeric_rank(const std::vector<std::vector<ex>>& rows, const std::ve
     for (const auto& r : rows) {
       std::vector<double> row;
       for (const auto& e : r) {
+        if (deadline) deadline->check();
         auto v = expr::evaluate(e, point);
         if (!v || !std::isfinite(*v)) {
           ok = false;
@@ -179,7 +181,7 @@ void pair_integrals(const Operator& op, const std::vector<symbol>& x, const Dead
     tested = out.size();
     std::vector<ex> vs;
     for (const auto& inv : out) vs.push_back(inv.value);
-    was_complete = vs.size() + 1 >= n && jacobian_rank(vs, x) + 1 >= n;
+    was_complete = vs.size() + 1 >= n && jacobian_rank(vs, x, &deadline) + 1 >= n;
     return was_complete;
   };
   std::vector<symbol> levels;
@@ -279,14 +281,15 @@ GiNaC::ex apply(const Operator& op, const GiNaC::ex& phi, const std::vector<GiNa
   return r;
 }
 
-std::size_t jacobian_rank(const std::vector<GiNaC::ex>& fs, const std::vector<GiNaC::symbol>& x) {
+std::size_t jacobian_rank(const std::vector<GiNaC::ex>& fs, const std::vector<GiNaC::symbol>& x,
+                          const Deadline* deadline) {
   std::vector<std::vector<ex>> rows;
   for (const auto& f : fs) {
     std::vector<ex> r;
     for (const auto& v : x) r.push_back(f.diff(v));
     rows.push_back(r);
   }
-  return numeric_rank(rows, x);
+  return numeric_rank(rows, x, deadline);
 }
 
 std::size_t field_rank(const std::vector<Operator>& ops, const std::vector<GiNaC::symbol>& x) {

@@ -44,8 +44,10 @@ std::vector<Invariant> first_integrals(const std::vector<Operator>& ops,
                                        const std::vector<GiNaC::symbol>& x, std::size_t wanted,
                                        const Deadline& deadline, const GiNaC::exmap& values = {});
 
-// Rank of the Jacobian of `fs` with respect to `x` at random points.
-std::size_t jacobian_rank(const std::vector<GiNaC::ex>& fs, const std::vector<GiNaC::symbol>& x);
+// Rank of the Jacobian of `fs` with respect to `x` at random points. With a deadline, it is
+// checked before each entry is evaluated (a large invariant's entry can take long).
+std::size_t jacobian_rank(const std::vector<GiNaC::ex>& fs, const std::vector<GiNaC::symbol>& x,
+                          const Deadline* deadline = nullptr);
 
 // Rank of a family of vector fields (rows) at random points.
 std::size_t field_rank(const std::vector<Operator>& ops, const std::vector<GiNaC::symbol>& x);
