@@ -377,20 +377,13 @@ bool kinetic_holds(const Kinetic& k, const GiNaC::exmap& substitution, const GiN
     for (unsigned j = 0; j < n; ++j) Jp(i, j) = J(i, j).subs(to_tilde, GiNaC::subs_options::no_pattern);
   }
   const GiNaC::matrix E2 = k.G_perp.mul(Jp).mul(pv).mul_scalar(2);
-  // E~ vanishes for all p~ iff its value and gradient at p~ = 0 and all its second
-  // derivatives in p~ do (then it is affine in p~ with value and slope 0); the pieces are
-  // free of p~ (E~ is a quadratic form) and much cheaper to normalize.
-  GiNaC::exmap pzero;
-  for (const auto& s : p) pzero[s] = 0;
+  // E~ (a quadratic form in p~) vanishes for all p~ iff its Taylor coefficients at p~ = 0 do;
+  // they are free of p~ and much cheaper to normalize.
   std::vector<ex> pieces;
   for (unsigned r = 0; r < k.E.rows(); ++r) {
     const ex e = k.E(r, 0).subs(substitution, GiNaC::subs_options::no_pattern) + E2(r, 0);
-    pieces.push_back(e.subs(pzero, GiNaC::subs_options::no_pattern));
-    for (std::size_t a = 0; a < p.size(); ++a) {
-      const ex da = e.diff(p[a]);
-      pieces.push_back(da.subs(pzero, GiNaC::subs_options::no_pattern));
-      for (std::size_t b = a; b < p.size(); ++b) pieces.push_back(da.diff(p[b]));
-    }
+    if (auto t = expr::taylor_pieces(e, p, 2)) pieces.insert(pieces.end(), t->begin(), t->end());
+    else pieces.push_back(e);
   }
   // All at once, with zero_evidence's strength for the small pieces and the numeric test for
   // large ones (whose normal form with trigonometric terms can take seconds).
