@@ -293,7 +293,8 @@ std::optional<Echelon> square_echelon(const std::vector<std::vector<ex>>& rows, 
     for (unsigned c : st->cols) S[i].push_back(rows[st->rows[i]][c]);
     S[i].push_back(rows[st->rows[i]][na]);
   }
-  for (std::size_t k = 0; k < r; ++k)
+  for (std::size_t k = 0; k < r; ++k) {
+    if (S[k][k].is_zero()) return std::nullopt;  // not expected: it is nonzero at the point
     for (std::size_t i = k + 1; i < r; ++i) {
       if (S[i][k].is_zero()) continue;
       const ex f = GiNaC::normal(S[i][k] / S[k][k]);
@@ -301,6 +302,7 @@ std::optional<Echelon> square_echelon(const std::vector<std::vector<ex>>& rows, 
       for (std::size_t j = k + 1; j <= r; ++j)
         if (!S[k][j].is_zero()) S[i][j] = GiNaC::normal(S[i][j] - f * S[k][j]);
     }
+  }
   std::vector<ex> x(r);
   for (std::size_t k = r; k-- > 0;) {
     ex v = S[k][r];
@@ -308,7 +310,6 @@ std::optional<Echelon> square_echelon(const std::vector<std::vector<ex>>& rows, 
       if (!S[k][j].is_zero()) v -= S[k][j] * x[j];
     x[k] = GiNaC::normal(v / S[k][k]);
   }
-
   // Every row (the ones left out too) at another point.
   std::vector<std::vector<ex>> residual;
   for (const auto& row : rows) {
