@@ -52,7 +52,12 @@ set(IDAPBC_CLI_STATIC_RUNTIME OFF)
 if(IDAPBC_STATIC_CAS AND NOT IDAPBC_FUZZ AND IDAPBC_GINAC_A AND IDAPBC_CLN_A AND IDAPBC_GMP_A)
   target_link_libraries(idapbc_cas_cli INTERFACE ${IDAPBC_GINAC_A} ${IDAPBC_CLN_A} ${IDAPBC_GMP_A}
                         ${CMAKE_DL_LIBS})
-  target_link_options(idapbc_cas_cli INTERFACE -no-pie)
+  # All of GiNaC first, ahead of our own objects (link options come before them on the command
+  # line): the addresses of its type descriptors, which seed its term order, then do not move
+  # when our code changes, so that printed forms (and the costs that follow from them) are the
+  # same from build to build, not only from run to run.
+  target_link_options(idapbc_cas_cli INTERFACE -no-pie
+                      "LINKER:--whole-archive" ${IDAPBC_GINAC_A} "LINKER:--no-whole-archive")
   message(STATUS "idapbc: the CLI links GiNaC, CLN and GMP statically (non-PIE)")
   if(NOT IDAPBC_SANITIZE AND IDAPBC_YAML_A)
     target_link_options(idapbc_cas_cli INTERFACE -static-libstdc++ -static-libgcc)
