@@ -78,4 +78,19 @@ GiNaC::ex expand_trig(const GiNaC::ex& e) {
   return t(e);
 }
 
+GiNaC::ex pythagorean_reduced(const GiNaC::ex& e) {
+  if (!e.has(GiNaC::sin(GiNaC::wild())) || !e.has(GiNaC::cos(GiNaC::wild()))) return e;
+  const GiNaC::ex w = GiNaC::wild();
+  GiNaC::ex best = e;
+  std::size_t size = tree_size(e);
+  const GiNaC::ex x = e.expand();
+  for (const auto& rule : {GiNaC::pow(GiNaC::sin(w), 2) == 1 - GiNaC::pow(GiNaC::cos(w), 2),
+                           GiNaC::pow(GiNaC::cos(w), 2) == 1 - GiNaC::pow(GiNaC::sin(w), 2)}) {
+    const GiNaC::ex r = x.subs(rule, GiNaC::subs_options::algebraic).expand();
+    const std::size_t sr = tree_size(r);
+    if (sr < size) best = r, size = sr;
+  }
+  return best;
+}
+
 }  // namespace idapbc::expr

@@ -37,6 +37,22 @@ TEST(LeftAnnihilator, StateDependentG) {
   EXPECT_EQ(expr::rank(gp), 1u);
 }
 
+// sin^2 + cos^2 = 1 applied where it shortens an entry: PVTOL's input matrix gives the row
+// (cos q, sin q, -eps) up to a factor, not one with -eps (sin^2 + cos^2) in it.
+TEST(LeftAnnihilator, PythagoreanEntriesReduced) {
+  GiNaC::symbol q("q"), eps("eps");
+  GiNaC::matrix g = {{-GiNaC::sin(q), eps * GiNaC::cos(q)}, {GiNaC::cos(q), eps * GiNaC::sin(q)}, {0, 1}};
+  GiNaC::matrix gp = matching::left_annihilator(g);
+  ASSERT_EQ(gp.rows(), 1u);
+  GiNaC::matrix prod = gp.mul(g);
+  for (unsigned j = 0; j < prod.cols(); ++j) EXPECT_TRUE(expr::vanishes(prod(0, j)));
+  for (unsigned j = 0; j < 3; ++j) {
+    const GiNaC::ex e = gp(0, j).expand();
+    EXPECT_FALSE(e.has(GiNaC::pow(GiNaC::sin(q), 2)) && e.has(GiNaC::pow(GiNaC::cos(q), 2))) << e;
+  }
+  EXPECT_TRUE(expr::vanishes(gp(0, 2) / gp(0, 0) + eps / GiNaC::cos(q))) << gp;
+}
+
 TEST(LeftAnnihilator, FullRankAndPolynomialRows) {
   GiNaC::symbol a("a"), b("b");
   GiNaC::matrix g = {{a}, {b}, {1}, {0}};

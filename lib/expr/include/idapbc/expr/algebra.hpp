@@ -100,6 +100,10 @@ unsigned rank(const GiNaC::matrix& m);
 // expanded into polynomials in sin/cos of the single variables; tan = sin/cos.
 GiNaC::ex expand_trig(const GiNaC::ex& e);
 
+// e expanded with sin^2 = 1 - cos^2 (or cos^2 = 1 - sin^2) when that has fewer nodes, else e:
+// cos^2 eps + sin^2 eps becomes eps. Exact; for coefficients that later stages work on.
+GiNaC::ex pythagorean_reduced(const GiNaC::ex& e);
+
 // Quotient and remainder of polynomials in `x` whose coefficients are
 // rational functions of anything else (parameters, other variables):
 // a = q b + r with deg_x r < deg_x b.  GiNaC::quo/rem take polynomials over
