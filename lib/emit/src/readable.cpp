@@ -146,7 +146,10 @@ struct TrigShorter : GiNaC::map_function {
         auto c = expr::cas_attempt([&] { return GiNaC::collect_common_factors(pythagorean(r, to_cos).expand()); });
         if (!c) continue;
         const std::size_t l = expr::tree_size(*c);
-        if (l < size) best = *c, size = l;
+        // Clearly smaller only (10% fewer nodes): a marginal gain is not worth another form of a
+        // sum that recurs elsewhere as it was (pendubot's u: the rewritten copy of a repeated
+        // denominator was no longer recognized, its u printed 2011 characters, now 1673).
+        if (10 * l < 9 * size) best = *c, size = l;
       }
     }
     done.emplace(e, best);
