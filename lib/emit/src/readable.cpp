@@ -147,8 +147,8 @@ struct TrigShorter : GiNaC::map_function {
         if (!c) continue;
         const std::size_t l = expr::tree_size(*c);
         // Clearly smaller only (10% fewer nodes): a marginal gain is not worth another form of a
-        // sum that recurs elsewhere as it was (pendubot's u: the rewritten copy of a repeated
-        // denominator was no longer recognized, its u printed 2011 characters, now 1673).
+        // sum that recurs elsewhere as it was (a rewritten copy of a repeated denominator is no
+        // longer recognized by the abbreviations).
         if (10 * l < 9 * size) best = *c, size = l;
       }
     }

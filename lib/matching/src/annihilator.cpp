@@ -41,7 +41,7 @@ GiNaC::matrix left_annihilator(const GiNaC::matrix& g) {
     v[f] = 1;
     for (std::size_t i = 0; i < pivots.size(); ++i) v[pivots[i]] = -a[i][f];
     expr::clean_row(v);
-    // sin^2 + cos^2 = 1 where it shortens an entry (PVTOL's -eps (sin^2 + cos^2) is -eps): every
+    // sin^2 + cos^2 = 1 where it shortens an entry (-eps (sin^2 q + cos^2 q) is -eps): every
     // matching equation is a combination of these rows.
     for (auto& e : v) e = expr::pythagorean_reduced(e);
     rows.push_back(v);
