@@ -99,14 +99,6 @@ void count(const ex& e, std::map<ex, std::size_t, GiNaC::ex_is_less>& seen) {
   for (std::size_t i = 0; i < e.nops(); ++i) count(e.op(i), seen);
 }
 
-// sin^2 = 1 - cos^2 applied to every power >= 2 of a sine (cos^2 = 1 - sin^2 when !to_cos):
-// GiNaC's algebraic substitution turns sin(a)^5 into sin(a) (1 - cos(a)^2)^2.
-ex pythagorean(const ex& e, bool to_cos) {
-  const ex w = GiNaC::wild();
-  return to_cos ? e.subs(GiNaC::pow(GiNaC::sin(w), 2) == 1 - GiNaC::pow(GiNaC::cos(w), 2), GiNaC::subs_options::algebraic)
-                : e.subs(GiNaC::pow(GiNaC::cos(w), 2) == 1 - GiNaC::pow(GiNaC::sin(w), 2), GiNaC::subs_options::algebraic);
-}
-
 bool has_trig(const ex& e) {
   if (is_ex_the_function(e, sin) || is_ex_the_function(e, cos)) return true;
   for (std::size_t i = 0; i < e.nops(); ++i)
@@ -143,7 +135,7 @@ struct TrigShorter : GiNaC::map_function {
       std::size_t size = expr::tree_size(r);
       for (bool to_cos : {true, false}) {
         if (!has_trig_square(r, to_cos)) continue;
-        auto c = expr::cas_attempt([&] { return GiNaC::collect_common_factors(pythagorean(r, to_cos).expand()); });
+        auto c = expr::cas_attempt([&] { return GiNaC::collect_common_factors(expr::pythagorean(r, to_cos).expand()); });
         if (!c) continue;
         const std::size_t l = expr::tree_size(*c);
         // Clearly smaller only (10% fewer nodes): a marginal gain is not worth another form of a
@@ -169,19 +161,8 @@ void trig_calls(const ex& e, GiNaC::exset& args) {
 
 // p with every s^n (n >= 2) written as s^(n mod 2) (1 - c^2)^(n div 2), expanded.
 ex reduce_squares(const ex& p, const std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>& sc) {
-  if (sc.empty()) return p.expand();
   ex r = p.expand();
-  for (const auto& [s, c] : sc) {
-    if (!r.has(s)) continue;
-    const int d = r.degree(s);
-    ex out = 0;
-    for (int n = 0; n <= d; ++n) {
-      const ex coeff = r.coeff(s, n);
-      if (coeff.is_zero()) continue;
-      out += coeff * GiNaC::pow(s, n % 2) * GiNaC::pow(1 - GiNaC::pow(c, 2), n / 2);
-    }
-    r = out.expand();
-  }
+  for (const auto& [s, c] : sc) r = expr::reduce_square_powers(r, s, 1 - GiNaC::pow(c, 2));
   return r;
 }
 

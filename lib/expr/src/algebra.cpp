@@ -107,14 +107,7 @@ bool zero_by_roots(const GiNaC::ex& e) {
   for (auto it = r.roots.rbegin(); it != r.roots.rend(); ++it) {
     const auto& [s, b] = *it;
     if (!num.is_polynomial(s)) return false;
-    const int d = num.degree(s);
-    if (d < 2) continue;
-    GiNaC::ex out = 0;
-    for (int k = 0; k <= d; ++k) {
-      const GiNaC::ex c = num.coeff(s, k);
-      if (!c.is_zero()) out += c * GiNaC::pow(b, k / 2) * GiNaC::pow(s, k % 2);
-    }
-    num = out.expand();
+    num = reduce_square_powers(num, s, b);
   }
   return num.is_zero() || GiNaC::normal(num).is_zero();
 }

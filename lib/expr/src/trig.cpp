@@ -78,19 +78,36 @@ GiNaC::ex expand_trig(const GiNaC::ex& e) {
   return t(e);
 }
 
+GiNaC::ex pythagorean(const GiNaC::ex& e, bool to_cos) {
+  const GiNaC::ex w = GiNaC::wild();
+  return to_cos ? e.subs(GiNaC::pow(GiNaC::sin(w), 2) == 1 - GiNaC::pow(GiNaC::cos(w), 2), GiNaC::subs_options::algebraic)
+                : e.subs(GiNaC::pow(GiNaC::cos(w), 2) == 1 - GiNaC::pow(GiNaC::sin(w), 2), GiNaC::subs_options::algebraic);
+}
+
 GiNaC::ex pythagorean_reduced(const GiNaC::ex& e) {
   if (!e.has(GiNaC::sin(GiNaC::wild())) || !e.has(GiNaC::cos(GiNaC::wild()))) return e;
-  const GiNaC::ex w = GiNaC::wild();
   GiNaC::ex best = e;
   std::size_t size = tree_size(e);
   const GiNaC::ex x = e.expand();
-  for (const auto& rule : {GiNaC::pow(GiNaC::sin(w), 2) == 1 - GiNaC::pow(GiNaC::cos(w), 2),
-                           GiNaC::pow(GiNaC::cos(w), 2) == 1 - GiNaC::pow(GiNaC::sin(w), 2)}) {
-    const GiNaC::ex r = x.subs(rule, GiNaC::subs_options::algebraic).expand();
+  for (bool to_cos : {true, false}) {
+    const GiNaC::ex r = pythagorean(x, to_cos).expand();
     const std::size_t sr = tree_size(r);
     if (sr < size) best = r, size = sr;
   }
   return best;
+}
+
+GiNaC::ex reduce_square_powers(const GiNaC::ex& p, const GiNaC::symbol& s, const GiNaC::ex& square) {
+  const GiNaC::ex r = p.expand();
+  if (!r.has(s)) return r;
+  const int d = r.degree(s);
+  if (d < 2) return r;
+  GiNaC::ex out = 0;
+  for (int n = 0; n <= d; ++n) {
+    const GiNaC::ex c = r.coeff(s, n);
+    if (!c.is_zero()) out += c * GiNaC::pow(square, n / 2) * GiNaC::pow(s, n % 2);
+  }
+  return out.expand();
 }
 
 }  // namespace idapbc::expr

@@ -100,9 +100,17 @@ unsigned rank(const GiNaC::matrix& m);
 // expanded into polynomials in sin/cos of the single variables; tan = sin/cos.
 GiNaC::ex expand_trig(const GiNaC::ex& e);
 
+// sin^2 = 1 - cos^2 applied to every power >= 2 of a sine (cos^2 = 1 - sin^2 when !to_cos), by
+// GiNaC's algebraic substitution: sin(a)^5 becomes sin(a) (1 - cos(a)^2)^2.
+GiNaC::ex pythagorean(const GiNaC::ex& e, bool to_cos);
+
 // e expanded with sin^2 = 1 - cos^2 (or cos^2 = 1 - sin^2) when that has fewer nodes, else e:
 // cos^2 eps + sin^2 eps becomes eps. Exact; for coefficients that later stages work on.
 GiNaC::ex pythagorean_reduced(const GiNaC::ex& e);
+
+// The polynomial p in s with every s^n written square^(n div 2) s^(n mod 2), expanded: p reduced
+// by the relation s^2 = square (of a root, or of a sine with square = 1 - cos^2).
+GiNaC::ex reduce_square_powers(const GiNaC::ex& p, const GiNaC::symbol& s, const GiNaC::ex& square);
 
 // Quotient and remainder of polynomials in `x` whose coefficients are
 // rational functions of anything else (parameters, other variables):
