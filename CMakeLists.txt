@@ -43,11 +43,16 @@ find_library(IDAPBC_CLN_A NAMES libcln.a)
 find_library(IDAPBC_GMP_A NAMES libgmp.a)
 find_library(IDAPBC_YAML_A NAMES libyaml-cpp.a)
 add_library(idapbc_cas_cli INTERFACE)
-# Start-up and speed: the CLI also links libstdc++, libgcc and yaml-cpp statically, and fmt is
-# used header-only everywhere (Debian ships no archive of it), so that only libc and libm are
-# loaded at start-up (idapbc --version: 5.6 -> 4.4 ms); calls into libstdc++ (dynamic_cast,
-# operator new, which GiNaC makes all the time) then need no PLT either: 6-10% faster solves.
-# Not under the sanitizers, whose runtime must replace libstdc++'s operator new.
+# Start-up and speed: the CLI is linked fully static (libc, libstdc++, libgcc and yaml-cpp too;
+# fmt is used header-only everywhere, Debian ships no archive of it), so that nothing is loaded
+# or relocated at start-up and calls into libstdc++ (dynamic_cast, operator new, which GiNaC
+# makes all the time) need no PLT: idapbc --version 5.6 -> 4.4 ms with only libc and libm
+# shared, 3.7 ms fully static. A static link normally takes crtbeginT.o, which registers the
+# whole .eh_frame with the unwinder: the first exception thrown then sorts every FDE of the
+# binary (+1.2 ms). We link crtbegin.o under that name instead (the -B directory below), which
+# leaves the unwinder to find FDEs through PT_GNU_EH_FRAME (--eh-frame-hdr) and dl_iterate_phdr,
+# as in a dynamic executable. Not under the sanitizers, whose runtime must replace libstdc++'s
+# operator new.
 set(IDAPBC_CLI_STATIC_RUNTIME OFF)
 if(IDAPBC_STATIC_CAS AND NOT IDAPBC_FUZZ AND IDAPBC_GINAC_A AND IDAPBC_CLN_A AND IDAPBC_GMP_A)
   target_link_libraries(idapbc_cas_cli INTERFACE ${IDAPBC_GINAC_A} ${IDAPBC_CLN_A} ${IDAPBC_GMP_A}
@@ -59,10 +64,17 @@ if(IDAPBC_STATIC_CAS AND NOT IDAPBC_FUZZ AND IDAPBC_GINAC_A AND IDAPBC_CLN_A AND
   target_link_options(idapbc_cas_cli INTERFACE -no-pie
                       "LINKER:--whole-archive" ${IDAPBC_GINAC_A} "LINKER:--no-whole-archive")
   message(STATUS "idapbc: the CLI links GiNaC, CLN and GMP statically (non-PIE)")
-  if(NOT IDAPBC_SANITIZE AND IDAPBC_YAML_A)
-    target_link_options(idapbc_cas_cli INTERFACE -static-libstdc++ -static-libgcc)
+  find_library(IDAPBC_LIBC_A NAMES libc.a)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=crtbegin.o
+                  OUTPUT_VARIABLE IDAPBC_CRTBEGIN OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT IDAPBC_SANITIZE AND IDAPBC_YAML_A AND IDAPBC_LIBC_A AND IS_ABSOLUTE "${IDAPBC_CRTBEGIN}"
+     AND EXISTS "${IDAPBC_CRTBEGIN}")
+    set(IDAPBC_CRT_DIR ${CMAKE_BINARY_DIR}/static-crt)
+    file(MAKE_DIRECTORY ${IDAPBC_CRT_DIR})
+    file(COPY_FILE ${IDAPBC_CRTBEGIN} ${IDAPBC_CRT_DIR}/crtbeginT.o ONLY_IF_DIFFERENT)
+    target_link_options(idapbc_cas_cli INTERFACE -static -B${IDAPBC_CRT_DIR}/ "LINKER:--eh-frame-hdr")
     set(IDAPBC_CLI_STATIC_RUNTIME ON)
-    message(STATUS "idapbc: the CLI links libstdc++, libgcc and yaml-cpp statically")
+    message(STATUS "idapbc: the CLI is linked fully static")
   endif()
 else()
   target_link_libraries(idapbc_cas_cli INTERFACE idapbc_cas_shared)
