@@ -57,11 +57,13 @@ set(IDAPBC_CLI_STATIC_RUNTIME OFF)
 if(IDAPBC_STATIC_CAS AND NOT IDAPBC_FUZZ AND IDAPBC_GINAC_A AND IDAPBC_CLN_A AND IDAPBC_GMP_A)
   target_link_libraries(idapbc_cas_cli INTERFACE ${IDAPBC_GINAC_A} ${IDAPBC_CLN_A} ${IDAPBC_GMP_A}
                         ${CMAKE_DL_LIBS})
-  # All of GiNaC first, ahead of our own objects (link options come before them on the command
-  # line): the addresses of its type descriptors, which seed its term order, then do not move
-  # when our code changes, so that printed forms (and the costs that follow from them) are the
-  # same from build to build, not only from run to run.
-  target_link_options(idapbc_cas_cli INTERFACE -no-pie
+  # GiNaC seeds the hashes of its classes with the addresses of their type names (in .rodata).
+  # All of GiNaC comes first, ahead of our own objects (link options come before them on the
+  # command line), and .rodata starts at a fixed address instead of after .text: those
+  # addresses then do not move when our code changes, so that printed forms (and the costs that
+  # follow from them) are the same from build to build, not only from run to run. (Should .text
+  # ever outgrow the 60 MB below that address, the link fails: the sections would overlap.)
+  target_link_options(idapbc_cas_cli INTERFACE -no-pie "LINKER:--section-start=.rodata=0x4000000"
                       "LINKER:--whole-archive" ${IDAPBC_GINAC_A} "LINKER:--no-whole-archive")
   message(STATUS "idapbc: the CLI links GiNaC, CLN and GMP statically (non-PIE)")
   find_library(IDAPBC_LIBC_A NAMES libc.a)
@@ -112,7 +114,7 @@ idapbc_stage(core SOURCES lib/core/src/error.cpp lib/core/src/cli_errors.cpp lib
 idapbc_stage(expr SOURCES lib/expr/src/symbol_table.cpp lib/expr/src/parse.cpp
              lib/expr/src/algebra.cpp lib/expr/src/tex_name.cpp lib/expr/src/print.cpp
              lib/expr/src/trig.cpp lib/expr/src/cse.cpp lib/expr/src/compile.cpp
-             lib/expr/src/gave_up.cpp lib/expr/src/linear.cpp
+             lib/expr/src/gave_up.cpp lib/expr/src/linear.cpp lib/expr/src/factor.cpp
              DEPS idapbc::core idapbc_cas)
 idapbc_stage(spec SOURCES lib/spec/src/source.cpp lib/spec/src/read_spec.cpp
              DEPS idapbc::expr ${IDAPBC_YAML} nlohmann_json::nlohmann_json)

@@ -1,7 +1,7 @@
 # Unit tests, one folder per module, one executable (several small TUs).
 add_executable(unit_tests
   core/test_suggest.cpp core/test_error.cpp
-  expr/test_parse.cpp expr/test_algebra.cpp expr/test_print.cpp expr/test_compile.cpp expr/test_linear.cpp
+  expr/test_parse.cpp expr/test_algebra.cpp expr/test_print.cpp expr/test_compile.cpp expr/test_linear.cpp expr/test_factor.cpp
   expr/test_gave_up.cpp
   spec/test_read_spec.cpp
   model/test_model.cpp

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/factor.hpp"
 #include "idapbc/expr/gave_up.hpp"
 #include "idapbc/expr/print.hpp"
 
@@ -179,7 +180,26 @@ using SinCos = std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>;
 // The terms of `sum` over one common denominator: the product of their denominators' bases,
 // each to its highest power (bases compared after reduce_squares, up to sign; no gcd is
 // computed), then every base that divides the numerator exactly cancelled.
-using FactorCache = std::map<ex, ex, GiNaC::ex_is_less>;
+// Bases recur in many terms, and their factors in many bases: each base is factored once
+// (keyed as it stands), and the irreducible factors found so far are divided out of a new base
+// before the rest of it is factored.
+struct FactorCache {
+  std::map<ex, ex, GiNaC::ex_is_less> bases;
+  std::vector<ex> irreducible;
+
+  ex factored(const ex& p) {
+    ex rest = p, known = 1;
+    for (const ex& g : irreducible)
+      for (ex q; !GiNaC::is_a<GiNaC::numeric>(rest) && GiNaC::divide(rest, g, q);) rest = q, known *= g;
+    const ex f = GiNaC::is_a<GiNaC::numeric>(rest) ? rest : expr::factor(rest);
+    for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::mul>(f) ? f.nops() : 1); ++i) {
+      const ex g = GiNaC::is_a<GiNaC::mul>(f) ? f.op(i) : f;
+      const ex b = GiNaC::is_a<GiNaC::power>(g) ? g.op(0) : g;
+      if (!GiNaC::is_a<GiNaC::numeric>(b)) irreducible.push_back(b);
+    }
+    return known * f;
+  }
+};
 
 ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases) {
   std::vector<std::pair<ex, int>> bases;  // base (reduced), highest power
@@ -202,13 +222,13 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
         continue;
       }
       const int k = -GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_int();
-      // Bases recur in many terms: each is reduced and factored once (keyed as it stands).
-      auto cached = factored_bases.find(f.op(0));
-      if (cached == factored_bases.end()) {
+      auto cached = factored_bases.bases.find(f.op(0));
+      if (cached == factored_bases.bases.end()) {
         const ex reduced = reduce_squares(f.op(0), sc);
         const bool small = expr::tree_size(reduced, kFactorSize) < kFactorSize;
-        cached = factored_bases
-                     .emplace(f.op(0), small ? expr::cas_attempt([&] { return GiNaC::factor(reduced); }).value_or(reduced)
+        cached = factored_bases.bases
+                     .emplace(f.op(0), small ? expr::cas_attempt([&] { return factored_bases.factored(reduced); })
+                                                   .value_or(reduced)
                                              : reduced)
                      .first;
       }

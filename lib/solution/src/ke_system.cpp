@@ -10,6 +10,7 @@
 #include <map>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/factor.hpp"
 #include "idapbc/expr/gave_up.hpp"
 #include "idapbc/expr/print.hpp"
 #include "idapbc/integrals/quadrature.hpp"
@@ -96,7 +97,7 @@ std::vector<ex> unknown_factors(const ex& e) {
   GiNaC::exmap repl;
   const ex P = e.to_polynomial(repl);
   ex f = P;
-  expr::cas_attempt([&] { f = GiNaC::factor(P); }, [&](const std::exception&) {});
+  expr::cas_attempt([&] { f = expr::factor(P); }, [&](const std::exception&) {});
   std::vector<ex> out;
   const ex fs = GiNaC::is_a<GiNaC::mul>(f) ? f : GiNaC::lst{f};
   for (std::size_t i = 0; i < fs.nops(); ++i) {
