@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "idapbc/expr/tex_name.hpp"
@@ -88,25 +89,30 @@ std::pair<bool, GiNaC::ex> split_sign(const GiNaC::ex& e, SignMemo* memo = nullp
   return {false, e};  // a sum prints the signs of its terms itself
 }
 
-int degree(const GiNaC::ex& e) {
+// The degree by which a sum's terms are ordered (symbols and calls count 1). Expressions share
+// subtrees (a controller repeats its denominators), so each distinct subexpression is measured
+// once (`memo`).
+struct ExHash {
+  std::size_t operator()(const GiNaC::ex& e) const { return e.gethash(); }
+};
+using DegreeMemo = std::unordered_map<GiNaC::ex, int, ExHash, GiNaC::ex_is_equal>;
+int degree(const GiNaC::ex& e, DegreeMemo& memo) {
   if (GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::function>(e)) return 1;
+  if (e.nops() == 0) return 0;
+  if (auto it = memo.find(e); it != memo.end()) return it->second;
+  int d = 0;
   if (GiNaC::is_a<GiNaC::power>(e)) {
     const GiNaC::ex& x = e.op(1);
+    d = degree(e.op(0), memo);
     if (GiNaC::is_a<GiNaC::numeric>(x) && GiNaC::ex_to<GiNaC::numeric>(x).is_integer())
-      return degree(e.op(0)) * GiNaC::ex_to<GiNaC::numeric>(x).to_int();
-    return degree(e.op(0));
+      d *= GiNaC::ex_to<GiNaC::numeric>(x).to_int();
+  } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+    for (std::size_t i = 0; i < e.nops(); ++i) d += degree(e.op(i), memo);
+  } else if (GiNaC::is_a<GiNaC::add>(e)) {
+    for (std::size_t i = 0; i < e.nops(); ++i) d = std::max(d, degree(e.op(i), memo));
   }
-  if (GiNaC::is_a<GiNaC::mul>(e)) {
-    int d = 0;
-    for (std::size_t i = 0; i < e.nops(); ++i) d += degree(e.op(i));
-    return d;
-  }
-  if (GiNaC::is_a<GiNaC::add>(e)) {
-    int d = 0;
-    for (std::size_t i = 0; i < e.nops(); ++i) d = std::max(d, degree(e.op(i)));
-    return d;
-  }
-  return 0;
+  memo.emplace(e, d);
+  return d;
 }
 
 std::string num_str(const GiNaC::numeric& n) {
@@ -149,7 +155,7 @@ class Printer {
     std::vector<Term> ts;
     for (std::size_t i = 0; i < e.nops(); ++i) {
       auto [neg, a] = split_sign(e.op(i), memo_);
-      ts.push_back({degree(a), neg, body(a, kAdd), a});
+      ts.push_back({degree(a, degree_memo_), neg, body(a, kAdd), a});
     }
     std::sort(ts.begin(), ts.end(), [](const Term& x, const Term& y) {
       if (x.deg != y.deg) return x.deg > y.deg;
@@ -383,6 +389,7 @@ class Printer {
   SignMemo* memo_;  // shared by the printers of one print call, if any
   const TexNames* names_ = nullptr;
   std::map<GiNaC::ex, std::vector<std::pair<bool, std::string>>, GiNaC::ex_is_less> terms_memo_;
+  DegreeMemo degree_memo_;
   struct KeyLess {
     bool operator()(const std::pair<GiNaC::ex, int>& a, const std::pair<GiNaC::ex, int>& b) const {
       if (a.second != b.second) return a.second < b.second;

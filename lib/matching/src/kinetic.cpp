@@ -357,8 +357,12 @@ std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& subs
     for (unsigned c = 0; c < na; ++c)
       if (std::find(ech->pivots.begin(), ech->pivots.end(), c) == ech->pivots.end()) free->push_back(k.alpha[c]);
   GiNaC::matrix J = GiNaC::ex_to<GiNaC::matrix>(GiNaC::ex(k.J2).subs(sol, GiNaC::subs_options::no_pattern));
+  // J2 is skew (J2(j, i) = -J2(i, j) in the alphas): each pair normalized once.
   for (unsigned i = 0; i < J.rows(); ++i)
-    for (unsigned j = 0; j < J.cols(); ++j) J(i, j) = GiNaC::normal(J(i, j));
+    for (unsigned j = 0; j < J.cols(); ++j) {
+      if (j < i && (k.J2(i, j) + k.J2(j, i)).is_zero()) J(i, j) = -J(j, i);
+      else J(i, j) = GiNaC::normal(J(i, j));
+    }
   return J;
 }
 
