@@ -363,7 +363,9 @@ ex collected_trig_rational(const ex& e0) {
   TrigSymbols symbols;
   FactorCache cache;
   if (vars.nops() == 0) return trig_rational(e, symbols, cache).subs(back, GiNaC::subs_options::no_pattern);
-  const ex c = GiNaC::collect(e.expand(), vars, true);
+  // The terms of the expansion grouped by their monomials in vars (what collect(..., true)
+  // gives, without its recursion over every term).
+  const ex c = e.expand();
   const auto is_mono = [&](const ex& f) {
     for (const ex& v : vars)
       if (f.is_equal(v) || (GiNaC::is_a<GiNaC::power>(f) && f.op(0).is_equal(v))) return true;
