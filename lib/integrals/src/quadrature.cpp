@@ -2,6 +2,8 @@
 #include "idapbc/integrals/quadrature.hpp"
 
 #include <functional>
+#include <map>
+#include <utility>
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/gave_up.hpp"
@@ -9,6 +11,13 @@
 namespace idapbc::integrals {
 
 namespace {
+
+struct PairLess {
+  bool operator()(const std::pair<GiNaC::ex, GiNaC::ex>& a, const std::pair<GiNaC::ex, GiNaC::ex>& b) const {
+    const int c = a.first.compare(b.first);
+    return c != 0 ? c < 0 : a.second.compare(b.second) < 0;
+  }
+};
 
 using GiNaC::ex;
 using GiNaC::symbol;
@@ -283,11 +292,18 @@ std::optional<ex> raw(const ex& f, const symbol& x, int depth) {
 }  // namespace
 
 std::optional<GiNaC::ex> integrate(const GiNaC::ex& f, const GiNaC::symbol& x) {
+  // The same integrands recur (the characteristic systems of several PDEs and their pairs):
+  // each (f, x) is integrated once. A pure function of its arguments, so the memo changes no
+  // answer; it is bounded, and GiNaC is used from one thread.
+  static std::map<std::pair<ex, ex>, std::optional<ex>, PairLess> memo;
+  const auto key = std::make_pair(f, ex(x));
+  if (auto it = memo.find(key); it != memo.end()) return it->second;
+  if (memo.size() >= 4096) memo.clear();
   // Symbolic exponents meet the power rule: x^2 exp(-n log x) = x^(2 - n).
-  const std::optional<ex> r = expr::cas_attempt([&] { return raw(expr::exp_to_power(expr::merge_exp(f)), x, 0); });
-  if (!r) return std::nullopt;
-  if (!expr::vanishes(r->diff(x) - f)) return std::nullopt;
-  return *r;
+  std::optional<ex> r = expr::cas_attempt([&] { return raw(expr::exp_to_power(expr::merge_exp(f)), x, 0); });
+  if (r && !expr::vanishes(r->diff(x) - f)) r.reset();
+  memo.emplace(key, r);
+  return r;
 }
 
 }  // namespace idapbc::integrals
