@@ -2,22 +2,16 @@
 #include "idapbc/integrals/quadrature.hpp"
 
 #include <functional>
-#include <map>
-#include <utility>
+#include <vector>
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/gave_up.hpp"
+#include "idapbc/expr/memo.hpp"
 
 namespace idapbc::integrals {
 
 namespace {
 
-struct PairLess {
-  bool operator()(const std::pair<GiNaC::ex, GiNaC::ex>& a, const std::pair<GiNaC::ex, GiNaC::ex>& b) const {
-    const int c = a.first.compare(b.first);
-    return c != 0 ? c < 0 : a.second.compare(b.second) < 0;
-  }
-};
 
 using GiNaC::ex;
 using GiNaC::symbol;
@@ -295,15 +289,13 @@ std::optional<GiNaC::ex> integrate(const GiNaC::ex& f, const GiNaC::symbol& x) {
   // The same integrands recur (the characteristic systems of several PDEs and their pairs):
   // each (f, x) is integrated once. A pure function of its arguments, so the memo changes no
   // answer; it is bounded, and GiNaC is used from one thread.
-  static std::map<std::pair<ex, ex>, std::optional<ex>, PairLess> memo;
-  const auto key = std::make_pair(f, ex(x));
-  if (auto it = memo.find(key); it != memo.end()) return it->second;
-  if (memo.size() >= 4096) memo.clear();
+  static expr::Memo<std::optional<ex>> memo;
+  std::vector<ex> key{f, x};
+  if (const auto* m = memo.find(key)) return *m;
   // Symbolic exponents meet the power rule: x^2 exp(-n log x) = x^(2 - n).
   std::optional<ex> r = expr::cas_attempt([&] { return raw(expr::exp_to_power(expr::merge_exp(f)), x, 0); });
   if (r && !expr::vanishes(r->diff(x) - f)) r.reset();
-  memo.emplace(key, r);
-  return r;
+  return memo.store(std::move(key), std::move(r));
 }
 
 }  // namespace idapbc::integrals
