@@ -1,6 +1,7 @@
 // Expressions compiled for fast repeated evaluation in double precision
 // (the closed loop in a simulation): common subexpressions shared, each
-// expression a short program for a stack machine.
+// operation reading its operands from a table of values (inputs, constants
+// and results), in the order of the expression tree.
 #pragma once
 
 #include <ginac/ginac.h>
@@ -18,23 +19,28 @@ class Compiled {
 
   // out[k] = outputs[k](in). Not thread-safe (uses internal buffers).
   void operator()(const double* in, double* out) const;
-  std::size_t size() const { return outputs_; }
+  std::size_t size() const { return outputs_.size(); }
 
  private:
   enum class Op : std::uint8_t {
-    constant, slot, store, output, add, mul, powi, pow, sqrt,
+    add, mul, powi, pow, sqrt,
     sin, cos, tan, exp, log, asin, acos, atan, sinh, cosh, tanh, abs
   };
-  struct Instr {
+  // values_[out] = op(values_[args_[first]], ...): add and mul take `count` operands, in the
+  // order they are listed; powi takes one and the integer exponent `count`.
+  struct Node {
     Op op;
-    int arg = 0;       // slot, count of operands, integer exponent
-    double value = 0;  // constant
+    int out;
+    int first;
+    int count;
   };
-  void emit(const GiNaC::ex& e, const GiNaC::exmap& slots, int& depth, int& max_depth);
+  int emit(const GiNaC::ex& e, const GiNaC::exmap& slots);
+  int constant(double v);
 
-  std::vector<Instr> code_;
-  std::size_t slots_ = 0, outputs_ = 0, inputs_ = 0;
-  mutable std::vector<double> memory_, stack_;
+  std::vector<Node> code_;
+  std::vector<int> args_, outputs_;
+  std::size_t inputs_ = 0;
+  mutable std::vector<double> values_;
 };
 
 }  // namespace idapbc::expr
