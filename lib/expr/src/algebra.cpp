@@ -576,27 +576,103 @@ int total_degree(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars) {
 
 }  // namespace
 
+namespace {
+
+// A polynomial in vars with coefficients free of them: exponent vector -> coefficient.
+using Poly = std::map<std::vector<int>, GiNaC::ex>;
+
+// The coefficients of e (a polynomial in vars by its structure), built from its subexpressions
+// as they stand: nothing free of vars is expanded or differentiated. Shared subtrees once.
+class PolyCoefficients {
+ public:
+  explicit PolyCoefficients(const std::vector<GiNaC::symbol>& vars) : vars_(vars) {}
+
+  Poly of(const GiNaC::ex& e) {
+    if (!depends(e)) return {{std::vector<int>(vars_.size(), 0), e}};
+    if (auto it = memo_.find(e); it != memo_.end()) return it->second;
+    Poly out;
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      std::vector<int> a(vars_.size(), 0);
+      for (std::size_t v = 0; v < vars_.size(); ++v)
+        if (e.is_equal(vars_[v])) a[v] = 1;
+      out[a] = 1;
+    } else if (GiNaC::is_a<GiNaC::add>(e)) {
+      for (std::size_t i = 0; i < e.nops(); ++i)
+        for (auto& [a, c] : of(e.op(i))) add_to(out, a, c);
+    } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+      out = {{std::vector<int>(vars_.size(), 0), 1}};
+      for (std::size_t i = 0; i < e.nops(); ++i) out = times(out, of(e.op(i)));
+    } else {  // a power with a positive integer exponent (total_degree said so)
+      const Poly b = of(e.op(0));
+      out = b;
+      for (int k = GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_int(); k > 1; --k) out = times(out, b);
+    }
+    memo_.emplace(e, out);
+    return out;
+  }
+
+ private:
+  bool depends(const GiNaC::ex& e) {
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return false;
+    if (auto it = depends_.find(e); it != depends_.end()) return it->second;
+    bool d = false;
+    if (GiNaC::is_a<GiNaC::symbol>(e))
+      d = std::any_of(vars_.begin(), vars_.end(), [&](const GiNaC::symbol& v) { return e.is_equal(v); });
+    else
+      for (std::size_t i = 0; i < e.nops() && !d; ++i) d = depends(e.op(i));
+    depends_.emplace(e, d);
+    return d;
+  }
+  static void add_to(Poly& p, const std::vector<int>& a, const GiNaC::ex& c) {
+    auto [it, fresh] = p.emplace(a, c);
+    if (!fresh) it->second += c;
+  }
+  Poly times(const Poly& x, const Poly& y) const {
+    Poly out;
+    for (const auto& [a, c] : x)
+      for (const auto& [b, d] : y) {
+        std::vector<int> ab(vars_.size());
+        for (std::size_t v = 0; v < ab.size(); ++v) ab[v] = a[v] + b[v];
+        add_to(out, ab, c * d);
+      }
+    return out;
+  }
+
+  const std::vector<GiNaC::symbol>& vars_;
+  std::map<GiNaC::ex, Poly, GiNaC::ex_is_less> memo_;
+  std::map<GiNaC::ex, bool, GiNaC::ex_is_less> depends_;
+};
+
+}  // namespace
+
 std::optional<std::vector<GiNaC::ex>> taylor_pieces(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& vars,
                                                     int max_degree) {
-  GiNaC::exmap zero;
-  for (const auto& v : vars) zero[v] = 0;
   const int degree = total_degree(e, vars);
   if (degree < 0 || degree > max_degree) return std::nullopt;
-  std::vector<GiNaC::ex> out;
-  // Derivatives of order k over the multisets v_a <= v_b <= ...: (expression, last index).
-  std::vector<std::pair<GiNaC::ex, std::size_t>> level{{e, 0}};
-  for (int k = 0; k <= max_degree && !level.empty(); ++k) {
-    std::vector<std::pair<GiNaC::ex, std::size_t>> next;
-    for (const auto& [d, from] : level) {
-      const GiNaC::ex at0 = d.subs(zero, GiNaC::subs_options::no_pattern);
-      if (!at0.is_zero()) out.push_back(at0);
-      if (k == max_degree) continue;
-      for (std::size_t a = from; a < vars.size(); ++a) {
-        const GiNaC::ex da = d.diff(vars[a]);
-        if (!da.is_zero()) next.emplace_back(da, a);
-      }
+  // The Taylor coefficient at the exponent a is a! times the polynomial coefficient.
+  PolyCoefficients coefficients(vars);
+  const Poly p = coefficients.of(e);
+  // In the order of the derivatives: by degree, then by the multiset of variables.
+  std::vector<std::vector<int>> order{std::vector<int>(vars.size(), 0)};
+  for (std::size_t from = 0; from < order.size(); ++from) {
+    int d = 0, last = 0;
+    for (std::size_t v = 0; v < vars.size(); ++v)
+      if (order[from][v] > 0) d += order[from][v], last = static_cast<int>(v);
+    if (d == max_degree) continue;
+    for (std::size_t v = static_cast<std::size_t>(d > 0 ? last : 0); v < vars.size(); ++v) {
+      std::vector<int> a = order[from];
+      ++a[v];
+      order.push_back(a);
     }
-    level = std::move(next);
+  }
+  std::vector<GiNaC::ex> out;
+  for (const auto& a : order) {
+    auto it = p.find(a);
+    if (it == p.end() || it->second.is_zero()) continue;
+    GiNaC::numeric factorial = 1;
+    for (int k : a)
+      for (int j = 2; j <= k; ++j) factorial *= j;
+    out.push_back(factorial * it->second);
   }
   return out;
 }
