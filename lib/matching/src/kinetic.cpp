@@ -7,6 +7,8 @@
 #include <random>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/factor.hpp"
+#include "idapbc/expr/linear.hpp"
 #include "idapbc/expr/zero_rows.hpp"
 #include "idapbc/matching/matching.hpp"
 
@@ -147,7 +149,7 @@ Kinetic kinetic_matching(const model::Model& m) {
     k.b(r, 0) = eqb[r];
   }
   if (eqb.empty()) return k;
-  GiNaC::matrix w = na > 0 ? left_annihilator(k.A)
+  GiNaC::matrix w = na > 0 ? left_annihilator_by_minors(k.A)
                            : GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(static_cast<unsigned>(eqb.size())));
   for (unsigned r = 0; r < w.rows(); ++r) {
     ex c = 0;
@@ -328,6 +330,80 @@ std::optional<Echelon> square_echelon(const std::vector<std::vector<ex>>& rows, 
 }
 
 }  // namespace
+
+GiNaC::matrix left_annihilator_by_minors(const GiNaC::matrix& A) {
+  const unsigned n = A.rows(), m = A.cols();
+  // A small system is eliminated at once (the values and minors would cost more).
+  if (n * m < 24) return left_annihilator(A);
+  // Rows of A^T (as in left_annihilator), and the same with the unknowns' calls as symbols.
+  std::vector<std::vector<ex>> a(m, std::vector<ex>(n)), named(m, std::vector<ex>(n + 1, 0));
+  GiNaC::exmap calls;
+  for (unsigned i = 0; i < m; ++i)
+    for (unsigned j = 0; j < n; ++j) {
+      a[i][j] = GiNaC::normal(A(j, i));
+      for (const ex& c : expr::unknown_function_calls(a[i][j]))
+        if (!calls.count(c)) calls.emplace(c, GiNaC::symbol());
+    }
+  for (unsigned i = 0; i < m; ++i)
+    for (unsigned j = 0; j < n; ++j) named[i][j] = a[i][j].subs(calls, GiNaC::subs_options::no_pattern);
+  const auto values = values_at_a_point(named, 24680);
+  const auto st = values ? pivot_structure(*values, n) : std::nullopt;
+  if (!st) return left_annihilator(A);
+  const unsigned r = static_cast<unsigned>(st->cols.size());
+  std::vector<std::vector<ex>> rows;
+  for (unsigned f = 0; f < n; ++f) {
+    if (std::find(st->cols.begin(), st->cols.end(), f) != st->cols.end()) continue;
+    // [S | A_f] without its column j, for each j (the last column is f's).
+    std::vector<ex> v(n, 0);
+    for (unsigned j = 0; j <= r; ++j) {
+      GiNaC::matrix M(r, r);
+      for (unsigned i = 0; i < r; ++i)
+        for (unsigned c = 0, col = 0; c <= r; ++c) {
+          if (c == j) continue;
+          M(i, col++) = c < r ? a[st->rows[i]][st->cols[c]] : a[st->rows[i]][f];
+        }
+      const ex minor = r == 0 ? ex(1) : expr::determinant(M);
+      v[j < r ? st->cols[j] : f] = (j % 2 == 0 ? minor : -minor);
+    }
+    if (expr::vanishes(v[f])) return left_annihilator(A);  // not expected: S is nonsingular at the point
+    // The minors share factors of det S = v[f]: each irreducible one divided out where it
+    // divides them all (exact divisions of polynomials, the calls standing as symbols), before
+    // clean_row's gcd.
+    {
+      GiNaC::exmap repl;
+      std::vector<ex> poly(n);
+      for (unsigned j = 0; j < n; ++j) poly[j] = v[j].to_polynomial(repl).expand();
+      const ex fs = expr::factor(poly[f]);
+      for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::mul>(fs) ? fs.nops() : 1); ++i) {
+        const ex g = GiNaC::is_a<GiNaC::mul>(fs) ? fs.op(i) : fs;
+        const ex base = GiNaC::is_a<GiNaC::power>(g) ? g.op(0) : g;
+        int times = GiNaC::is_a<GiNaC::power>(g) ? GiNaC::ex_to<GiNaC::numeric>(g.op(1)).to_int() : 1;
+        if (GiNaC::is_a<GiNaC::numeric>(base)) continue;
+        for (; times > 0; --times) {
+          std::vector<ex> q(n);
+          bool all = true;
+          for (unsigned j = 0; j < n && all; ++j) all = poly[j].is_zero() || GiNaC::divide(poly[j], base, q[j]);
+          if (!all) break;
+          for (unsigned j = 0; j < n; ++j)
+            if (!poly[j].is_zero()) poly[j] = q[j];
+        }
+      }
+      for (unsigned j = 0; j < n; ++j) v[j] = poly[j].subs(repl, GiNaC::subs_options::no_pattern);
+    }
+    for (unsigned i = 0; i < m; ++i) {
+      ex e = 0;
+      for (unsigned j = 0; j < n; ++j) e += a[i][j] * v[j];
+      if (!e.expand().is_zero() && !expr::vanishes(e)) return left_annihilator(A);
+    }
+    expr::clean_row(v);
+    for (auto& e : v) e = expr::pythagorean_reduced(e);
+    rows.push_back(std::move(v));
+  }
+  GiNaC::matrix out(static_cast<unsigned>(rows.size()), n);
+  for (unsigned i = 0; i < rows.size(); ++i)
+    for (unsigned j = 0; j < n; ++j) out(i, j) = rows[i][j];
+  return out;
+}
 
 std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& substitution,
                                       std::vector<GiNaC::symbol>* free) {

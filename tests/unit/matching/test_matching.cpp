@@ -171,3 +171,42 @@ TEST(MatchingPch, FullyActuatedHasNoPdes) {
   auto m = derive("name: t\nstates: [x]\nH: \"x^2\"\nJ: [[0]]\ng: [[1]]\n");
   EXPECT_TRUE(m.pdes.empty());
 }
+
+// The minors' way gives left_annihilator's rows exactly (not only the same space): a matrix of
+// trigonometric polynomials of rank 5 in 9 x 6 (a kinetic-energy system's transpose), and one
+// of rank 2 in 6 x 4 (two free columns).
+TEST(LeftAnnihilator, ByMinorsTheSameRows) {
+  GiNaC::symbol q("q"), e("e"), k1("k1"), k3("k3"), m12("m12"), m33("m33"), x("x"), y("y");
+  const GiNaC::ex s = GiNaC::sin(q), c = GiNaC::cos(q);
+  const std::vector<std::vector<GiNaC::ex>> at = {
+      {-2 * k3 * s, -2 * s * m12, -2 * c * k1 * s, 2 * k3 * e, 2 * e * m12, 2 * e * c * k1, 0, 0, 0},
+      {2 * k3 * c - 2 * s * m12, -2 * k3 * s + 2 * c * m12, 2 * c * c * k1 - 2 * k1 * s * s, 2 * e * m12, 2 * k3 * e,
+       2 * e * k1 * s, 2 * k3 * e, 2 * e * m12, 2 * e * c * k1},
+      {-2 * c * k1 * s, -2 * k1 * s * s, -2 * m33 * s, 2 * k3 * c + 2 * e * c * k1, 2 * c * m12 + 2 * e * k1 * s,
+       2 * c * c * k1 + 2 * e * m33, 2 * k3 * s, 2 * s * m12, 2 * c * k1 * s},
+      {2 * c * m12, 2 * k3 * c, 2 * c * k1 * s, 0, 0, 0, 2 * e * m12, 2 * k3 * e, 2 * e * k1 * s},
+      {2 * c * c * k1, 2 * c * k1 * s, 2 * c * m33, 2 * c * m12, 2 * k3 * c, 2 * c * k1 * s,
+       2 * e * c * k1 + 2 * s * m12, 2 * k3 * s + 2 * e * k1 * s, 2 * k1 * s * s + 2 * e * m33},
+      {0, 0, 0, 2 * c * c * k1, 2 * c * k1 * s, 2 * c * m33, 2 * c * k1 * s, 2 * k1 * s * s, 2 * m33 * s}};
+  GiNaC::matrix big(6, 9);
+  for (unsigned i = 0; i < 6; ++i)
+    for (unsigned j = 0; j < 9; ++j) big(i, j) = at[i][j];
+  GiNaC::matrix twice(6, 4);  // rows 3..5 combinations of rows 0..2, columns 2, 3 of 0, 1
+  const std::vector<std::vector<GiNaC::ex>> base = {{x, y * s, 1}, {c, x * y, y}, {1 + x, 0, s}};
+  for (unsigned j = 0; j < 3; ++j) {
+    twice(0, j) = base[0][j], twice(1, j) = base[1][j];
+    twice(2, j) = x * base[0][j] + c * base[1][j];
+    twice(3, j) = base[0][j] - y * base[1][j];
+    twice(4, j) = s * base[0][j];
+    twice(5, j) = base[1][j] * (x + 2);
+  }
+  for (unsigned i = 0; i < 6; ++i) twice(i, 3) = twice(i, 0) + twice(i, 1);
+  for (const auto& g : {big, twice}) {
+    const GiNaC::matrix want = matching::left_annihilator(g), got = matching::left_annihilator_by_minors(g);
+    ASSERT_EQ(got.rows(), want.rows()) << got;
+    ASSERT_GT(got.rows(), 0u);
+    for (unsigned i = 0; i < got.rows(); ++i)
+      for (unsigned j = 0; j < got.cols(); ++j)
+        EXPECT_TRUE((got(i, j) - want(i, j)).expand().is_zero()) << got << " vs " << want;
+  }
+}

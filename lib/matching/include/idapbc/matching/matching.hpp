@@ -37,6 +37,17 @@ struct Matching {
 // of rational functions of the entries.
 GiNaC::matrix left_annihilator(const GiNaC::matrix& g);
 
+// The same rows as left_annihilator's, for larger matrices without the elimination's growing
+// fractions: the pivot structure comes from g's values at a point (calls of unknown functions
+// standing for independent values, as the elimination treats them as symbols), and for each
+// free column f the null vector of [S | g_f] (S: the pivot rows at the pivot columns) from its
+// signed maximal minors, polynomials in g's entries. That is the elimination's vector (1 at f,
+// 0 at the other free columns) up to a factor: the factors of det S that divide every minor
+// are divided out, and clean_row leaves both primitive with the same canonical sign. Each
+// vector is proved to annihilate g; a small matrix (under 24 entries), and anything
+// unexpected, goes to left_annihilator.
+GiNaC::matrix left_annihilator_by_minors(const GiNaC::matrix& g);
+
 Matching derive_matching(const model::Model& model);
 
 }  // namespace idapbc::matching
