@@ -269,9 +269,11 @@ void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC
                    const GiNaC::exmap& point, const GiNaC::exmap& parameters, const Deadline& deadline) {
   bool zero = true;
   e.grad_verified_by = Evidence::symbolic;
+  std::vector<ex> grad;  // kept for the Hessian
   for (const auto& xi : x) {
     deadline.check();
-    ex g = at(H_d.diff(xi), point);
+    grad.push_back(H_d.diff(xi));
+    ex g = at(grad.back(), point);
     if (const auto ev = expr::zero_evidence(g)) {
       if (*ev == Evidence::numeric && e.grad_verified_by == Evidence::symbolic) e.grad_verified_by = Evidence::numeric;
       continue;
@@ -283,7 +285,9 @@ void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC
     zero = false;
   }
   e.grad_zero = zero;
-  auto H = hessian(H_d, x);
+  std::vector<std::vector<ex>> H(x.size(), std::vector<ex>(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = i; j < x.size(); ++j) H[i][j] = H[j][i] = grad[i].diff(x[j]);
   for (auto& row : H)
     for (ex& h : row) {
       deadline.check();
