@@ -202,13 +202,14 @@ Law mechanical_law(const model::Model& m, const Mechanics& k, const ex& V_d, con
   matrix G = m.G, Gt = m.G.transpose();
   matrix dHdp = k.Mdinv.mul(k.pv);
   matrix damping = k.J2.sub(G.mul(m.Kv).mul(Gt));
-  matrix inner = gradient(k.H, q).sub(k.MdMinv.mul(gradient(c.H_d, q))).add(damping.mul(dHdp));
+  const matrix dHdq = gradient(k.H, q), dHddq = gradient(c.H_d, q);  // each used twice
+  matrix inner = dHdq.sub(k.MdMinv.mul(dHddq)).add(damping.mul(dHdp));
   // (G'G)^-1 G' w = the solution of G tau = w (w is in the range of G where matching holds).
   matrix tau = left_solve(G, inner);
   for (unsigned i = 0; i < tau.rows(); ++i) c.u.push_back(tidy(tau(i, 0)));
   // Closed loop p' = -grad_q H + G tau against -M_d M^-1 grad_q H_d + (J_2 - G Kv G') grad_p H_d.
-  matrix closed = G.mul(column(c.u)).sub(gradient(k.H, q));
-  matrix target = damping.mul(dHdp).sub(k.MdMinv.mul(gradient(c.H_d, q)));
+  matrix closed = G.mul(column(c.u)).sub(dHdq);
+  matrix target = damping.mul(dHdp).sub(k.MdMinv.mul(dHddq));
   verify(c, closed.sub(target), deadline, general, m.spec.p);
   return c;
 }
