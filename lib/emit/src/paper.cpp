@@ -162,6 +162,7 @@ void controller_part(std::ostringstream& os, Paper& p, const solution::Solution&
   if (c.chosen && e.Phi) os << p.d.equation("\\Phi", shortest(*e.Phi));
   // The let names and the repeated subexpressions, shared by H_d and u.
   const Lets lets(p.spec);
+  Shortener shortest;
   std::vector<ex> shown{shortest(with_lets(law.H_d, lets))};
   for (const auto& u : law.u) shown.push_back(shortest(with_lets(u, lets)));
   const auto abbreviations = abbreviate(shown, p.spec);

@@ -107,8 +107,6 @@ bool has_trig(const ex& e) {
   return false;
 }
 
-ex trig_shorter(const ex& e);
-
 // A power >= 2 of a sine (of a cosine when !of_sin) in e.
 bool has_trig_square(const ex& e, bool of_sin) {
   if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
@@ -150,9 +148,18 @@ struct TrigShorter : GiNaC::map_function {
   }
 };
 
-ex trig_shorter(const ex& e) {
+ex trig_shorter(const ex& e, std::map<ex, ex, GiNaC::ex_is_less>& done) {
   TrigShorter shorter;
-  return shorter(e);
+  shorter.done.swap(done);  // the caller's memo, given back below
+  const auto give_back = [&] { done.swap(shorter.done); };
+  try {
+    const ex r = shorter(e);
+    give_back();
+    return r;
+  } catch (...) {
+    give_back();
+    throw;
+  }
 }
 
 void trig_calls(const ex& e, GiNaC::exset& args) {
@@ -390,14 +397,16 @@ ex collected_trig_rational(const ex& e0) {
 }  // namespace
 
 
-ex shortest(const ex& e) {
+ex shortest(const ex& e) { return Shortener()(e); }
+
+ex Shortener::operator()(const ex& e) {
   // Each form printed once (printing sorts terms: it is not cheap on large expressions).
   std::vector<std::pair<ex, std::size_t>> forms{{e, expr::print(e).size()}};
   const auto add = [&](const ex& f) { forms.emplace_back(f, expr::print(f).size()); };
   ex base = e;
   std::size_t base_length = forms.front().second;
   if (has_trig(e))
-    if (auto t = expr::cas_attempt([&] { return trig_shorter(e); })) {
+    if (auto t = expr::cas_attempt([&] { return trig_shorter(e, trig_); })) {
       add(*t);
       if (forms.back().second < base_length) base = *t, base_length = forms.back().second;
     }

@@ -5,6 +5,7 @@
 #include <ginac/ginac.h>
 
 #include <utility>
+#include <map>
 #include <vector>
 
 #include "idapbc/spec/spec.hpp"
@@ -26,6 +27,16 @@ GiNaC::ex with_lets(const GiNaC::ex& e, const Lets& lets);
 // when it is small its normal form and that factored), with every radical's argument in one
 // canonical form (factored, so that sqrt(2*(a + b)*c) and sqrt(2*a*c + 2*b*c) print alike).
 GiNaC::ex shortest(const GiNaC::ex& e);
+
+// shortest for several expressions that share subexpressions (H_d and the inputs share their
+// denominators): the sums rewritten with sin^2 + cos^2 = 1 are remembered from one to the next.
+class Shortener {
+ public:
+  GiNaC::ex operator()(const GiNaC::ex& e);
+
+ private:
+  std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> trig_;
+};
 
 // Common subexpressions named: sums (and powers of sums) that occur at least twice in `exprs`
 // and print long, replaced by w1, w2, ... (names the spec does not use), the largest saving

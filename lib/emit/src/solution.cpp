@@ -267,6 +267,7 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
   if (c && !c->general.u.empty()) {
     const control::Law& law = c->law();
     const Lets lets(model.spec);
+    Shortener shortest;
     j["H_d"] = to_string(shortest(with_lets(law.H_d, lets)));
     nlohmann::json cj;
     cj["u"] = nlohmann::json::array();
@@ -403,6 +404,7 @@ std::string solution_text(const solution::Solution& sol, const std::optional<con
     // gives every expression in full).
     const spec::Spec& sp = sol.pfaffian.matching.model.spec;
     const Lets lets(sp);
+    Shortener shortest;
     std::vector<GiNaC::ex> shown{shortest(with_lets(law.H_d, lets))};
     for (const auto& u : law.u) shown.push_back(shortest(with_lets(u, lets)));
     const auto where = abbreviate(shown, sp);
