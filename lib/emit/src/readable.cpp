@@ -196,8 +196,11 @@ struct FactorCache {
 
   ex factored(const ex& p) {
     ex rest = p, known = 1;
+    // (divide gives up on coefficients that are not rational, Pi or sqrt(2): then factor alone.)
     for (const ex& g : irreducible)
-      for (ex q; !GiNaC::is_a<GiNaC::numeric>(rest) && GiNaC::divide(rest, g, q);) rest = q, known *= g;
+      for (ex q; !GiNaC::is_a<GiNaC::numeric>(rest) &&
+                 expr::cas_attempt([&] { return GiNaC::divide(rest, g, q); }).value_or(false);)
+        rest = q, known *= g;
     const ex f = GiNaC::is_a<GiNaC::numeric>(rest) ? rest : expr::factor(rest);
     for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::mul>(f) ? f.nops() : 1); ++i) {
       const ex g = GiNaC::is_a<GiNaC::mul>(f) ? f.op(i) : f;

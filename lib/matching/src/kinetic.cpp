@@ -390,10 +390,13 @@ GiNaC::matrix left_annihilator_by_minors(const GiNaC::matrix& A) {
       }
       for (unsigned j = 0; j < n; ++j) v[j] = poly[j].subs(repl, GiNaC::subs_options::no_pattern);
     }
+    // A formal zero (sines and cosines as independent symbols, as in the elimination): a row
+    // that vanishes only by sin^2 + cos^2 = 1 means the values chose other pivot rows than the
+    // elimination would, whose null vector can differ from its by a factor such as cos q.
     for (unsigned i = 0; i < m; ++i) {
       ex e = 0;
       for (unsigned j = 0; j < n; ++j) e += a[i][j] * v[j];
-      if (!e.expand().is_zero() && !expr::vanishes(e)) return left_annihilator(A);
+      if (!e.expand().is_zero() && !GiNaC::normal(e).is_zero()) return left_annihilator(A);
     }
     expr::clean_row(v);
     for (auto& e : v) e = expr::pythagorean_reduced(e);

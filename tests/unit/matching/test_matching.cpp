@@ -210,3 +210,22 @@ TEST(LeftAnnihilator, ByMinorsTheSameRows) {
         EXPECT_TRUE((got(i, j) - want(i, j)).expand().is_zero()) << got << " vs " << want;
   }
 }
+
+// A row that depends on the others only through sin^2 + cos^2 = 1 (s row0 + 10 c row1): the
+// values at a point would pick it as a pivot row, and its minors give cos q times the
+// elimination's row, which annihilates g only by the identity. The rows must still be the
+// elimination's.
+TEST(LeftAnnihilator, ByMinorsNotFooledByThePythagoreanIdentity) {
+  GiNaC::symbol q("q");
+  const GiNaC::ex s = GiNaC::sin(q), c = GiNaC::cos(q);
+  const std::vector<std::vector<GiNaC::ex>> rows = {
+      {1, 0, s, 0, 0, 0}, {0, 1, c, 0, 0, 0}, {s, 10 * c, 10 - 9 * s * s, 0, 0, 0}, {0, 0, 0, 1, 0, 0}};
+  GiNaC::matrix g(6, 4);  // its columns are those rows (the rows of g^T)
+  for (unsigned i = 0; i < 6; ++i)
+    for (unsigned j = 0; j < 4; ++j) g(i, j) = rows[j][i];
+  const GiNaC::matrix want = matching::left_annihilator(g), got = matching::left_annihilator_by_minors(g);
+  ASSERT_EQ(got.rows(), want.rows()) << got;
+  for (unsigned i = 0; i < got.rows(); ++i)
+    for (unsigned j = 0; j < got.cols(); ++j)
+      EXPECT_TRUE((got(i, j) - want(i, j)).expand().is_zero()) << got << " vs " << want;
+}

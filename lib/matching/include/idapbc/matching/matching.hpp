@@ -44,8 +44,9 @@ GiNaC::matrix left_annihilator(const GiNaC::matrix& g);
 // signed maximal minors, polynomials in g's entries. That is the elimination's vector (1 at f,
 // 0 at the other free columns) up to a factor: the factors of det S that divide every minor
 // are divided out, and clean_row leaves both primitive with the same canonical sign. Each
-// vector is proved to annihilate g; a small matrix (under 24 entries), and anything
-// unexpected, goes to left_annihilator.
+// vector is proved to annihilate g formally (sines and cosines as independent symbols: one
+// that does so only by sin^2 + cos^2 = 1 comes from other pivot rows than the elimination's);
+// a small matrix (under 24 entries), and anything unexpected, goes to left_annihilator.
 GiNaC::matrix left_annihilator_by_minors(const GiNaC::matrix& g);
 
 Matching derive_matching(const model::Model& model);
