@@ -285,21 +285,13 @@ void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC
     zero = false;
   }
   e.grad_zero = zero;
-  // d grad_i / dx_j at x* is the derivative along the coordinate line of x_j through x*: the
-  // other coordinates are put in first, which leaves a far smaller expression to differentiate.
   std::vector<std::vector<ex>> H(x.size(), std::vector<ex>(x.size()));
   for (std::size_t i = 0; i < x.size(); ++i)
-    for (std::size_t j = i; j < x.size(); ++j) {
+    for (std::size_t j = i; j < x.size(); ++j) H[i][j] = H[j][i] = grad[i].diff(x[j]);
+  for (auto& row : H)
+    for (ex& h : row) {
       deadline.check();
-      GiNaC::exmap others = point;
-      others.erase(x[j]);
-      ex h;
-      try {
-        h = at_for_numbers(grad[i].subs(others, GiNaC::subs_options::no_pattern).diff(x[j]), point);
-      } catch (const GiNaC::pole_error&) {
-        h = at_for_numbers(grad[i].diff(x[j]), point);
-      }
-      H[i][j] = H[j][i] = h;
+      h = at_for_numbers(h, point);
     }
   // The verdict is the exact (or margin-checked) one; the eigenvalues are for people.
   const Definiteness d = positive_definite(H, parameters);
