@@ -402,16 +402,20 @@ ex collected_trig_rational(const ex& e0) {
 
 ex shortest(const ex& e) { return Shortener()(e); }
 
-ex Shortener::operator()(const ex& e) {
+ex Shortener::operator()(const ex& e) { return chosen(e).first; }
+
+std::string Shortener::text(const ex& e) { return chosen(e).second; }
+
+std::pair<ex, std::string> Shortener::chosen(const ex& e) {
   // Each form printed once (printing sorts terms: it is not cheap on large expressions).
-  std::vector<std::pair<ex, std::size_t>> forms{{e, expr::print(e).size()}};
-  const auto add = [&](const ex& f) { forms.emplace_back(f, expr::print(f).size()); };
+  std::vector<std::pair<ex, std::string>> forms{{e, expr::print(e)}};
+  const auto add = [&](const ex& f) { forms.emplace_back(f, expr::print(f)); };
   ex base = e;
-  std::size_t base_length = forms.front().second;
+  std::size_t base_length = forms.front().second.size();
   if (has_trig(e))
     if (auto t = expr::cas_attempt([&] { return trig_shorter(e, trig_); })) {
       add(*t);
-      if (forms.back().second < base_length) base = *t, base_length = forms.back().second;
+      if (forms.back().second.size() < base_length) base = *t, base_length = forms.back().second.size();
     }
   // Only for long expressions (what a reader cannot take in): it costs normal forms.
   if (has_trig(e) && base_length > kLong && expr::tree_size(e, 4000) < 4000)
@@ -428,8 +432,8 @@ ex Shortener::operator()(const ex& e) {
   // The shortest, the first of equals (the order above).
   std::size_t best = 0;
   for (std::size_t k = 1; k < forms.size(); ++k)
-    if (forms[k].second < forms[best].second) best = k;
-  return forms[best].first;
+    if (forms[k].second.size() < forms[best].second.size()) best = k;
+  return std::move(forms[best]);
 }
 
 std::vector<Abbreviation> abbreviate(std::vector<ex>& exprs, const spec::Spec& s, std::size_t max_count,

@@ -6,6 +6,7 @@
 
 #include <utility>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "idapbc/spec/spec.hpp"
@@ -33,8 +34,11 @@ GiNaC::ex shortest(const GiNaC::ex& e);
 class Shortener {
  public:
   GiNaC::ex operator()(const GiNaC::ex& e);
+  // The shortest form as printed (expr::print), which choosing it printed already.
+  std::string text(const GiNaC::ex& e);
 
  private:
+  std::pair<GiNaC::ex, std::string> chosen(const GiNaC::ex& e);
   std::map<GiNaC::ex, GiNaC::ex, GiNaC::ex_is_less> trig_;
 };
 

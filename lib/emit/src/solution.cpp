@@ -268,10 +268,10 @@ nlohmann::json solution_json(const solution::Solution& sol, const std::optional<
     const control::Law& law = c->law();
     const Lets lets(model.spec);
     Shortener shortest;
-    j["H_d"] = to_string(shortest(with_lets(law.H_d, lets)));
+    j["H_d"] = shortest.text(with_lets(law.H_d, lets));
     nlohmann::json cj;
     cj["u"] = nlohmann::json::array();
-    for (const auto& u : law.u) cj["u"].push_back(to_string(shortest(with_lets(u, lets))));
+    for (const auto& u : law.u) cj["u"].push_back(shortest.text(with_lets(u, lets)));
     cj["closed_loop_verified"] = law.closed_loop_verified;
     if (law.closed_loop_verified) cj["verified_by"] = name(law.verified_by);
     cj["Phi"] = c->equilibrium.Phi && c->chosen ? to_string(*c->equilibrium.Phi)
