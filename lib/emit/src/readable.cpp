@@ -122,7 +122,8 @@ bool has_trig_square(const ex& e, bool of_sin) {
 // cos^2 = 1 - sin^2), expanded and its common factors collected, when that prints shorter.
 // Each distinct subexpression once (a controller repeats its denominators many times).
 struct TrigShorter : GiNaC::map_function {
-  std::map<ex, ex, GiNaC::ex_is_less> done;
+  std::map<ex, ex, GiNaC::ex_is_less>& done;  // the caller's memo, shared by its expressions
+  explicit TrigShorter(std::map<ex, ex, GiNaC::ex_is_less>& memo) : done(memo) {}
   ex operator()(const ex& e) override {
     if (e.nops() == 0) return e;
     if (auto it = done.find(e); it != done.end()) return it->second;
@@ -149,17 +150,8 @@ struct TrigShorter : GiNaC::map_function {
 };
 
 ex trig_shorter(const ex& e, std::map<ex, ex, GiNaC::ex_is_less>& done) {
-  TrigShorter shorter;
-  shorter.done.swap(done);  // the caller's memo, given back below
-  const auto give_back = [&] { done.swap(shorter.done); };
-  try {
-    const ex r = shorter(e);
-    give_back();
-    return r;
-  } catch (...) {
-    give_back();
-    throw;
-  }
+  TrigShorter shorter(done);
+  return shorter(e);
 }
 
 void trig_calls(const ex& e, GiNaC::exset& args) {
