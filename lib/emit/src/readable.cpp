@@ -286,13 +286,13 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
 // shared too).
 using TrigSymbols = std::map<ex, std::pair<GiNaC::symbol, GiNaC::symbol>, GiNaC::ex_is_less>;
 
-// e as one fraction in the sines and cosines of its arguments, numerator and denominator
-// reduced by sin^2 + cos^2 = 1 (at most linear in each sine).
-ex trig_rational(const ex& e, TrigSymbols& symbols, FactorCache& cache) {
+// The sines and cosines of e named by symbols: sin a -> s and cos a -> c, one pair per argument
+// a (`symbols`, shared by the coefficients of one expression, so that FactorCache, keyed by
+// bases in these symbols, is shared too). `sc` gets the pairs, `back` the way back.
+ex trig_as_symbols(const ex& e, TrigSymbols& symbols, SinCos& sc, GiNaC::exmap& back) {
   GiNaC::exset args;
   trig_calls(e, args);
-  SinCos sc;
-  GiNaC::exmap to, back;
+  GiNaC::exmap to;
   for (const ex& a : args) {
     auto it = symbols.find(a);
     if (it == symbols.end()) it = symbols.emplace(a, std::make_pair(GiNaC::symbol(), GiNaC::symbol())).first;
@@ -301,8 +301,7 @@ ex trig_rational(const ex& e, TrigSymbols& symbols, FactorCache& cache) {
     to[GiNaC::sin(a)] = s, to[GiNaC::cos(a)] = c;
     back[s] = GiNaC::sin(a), back[c] = GiNaC::cos(a);
   }
-  return common_fraction(e.subs(to, GiNaC::subs_options::no_pattern), sc, cache)
-      .subs(back, GiNaC::subs_options::no_pattern);
+  return e.subs(to, GiNaC::subs_options::no_pattern);
 }
 
 // e with every sum that holds a call other than sin and cos (log, atan, ...: what the
@@ -345,26 +344,31 @@ ex opaque(const ex& e, GiNaC::exmap& named) {
 }
 
 // e collected in the symbols it is a polynomial in (the transcendental sums kept whole, as
-// symbols), each coefficient as one trigonometric fraction (trig_rational).
+// symbols), each coefficient as one fraction in the sines and cosines of its arguments,
+// numerator and denominator reduced by sin^2 + cos^2 = 1 (at most linear in each sine).
+// The sines and cosines are named once, in e as it stands (a shared DAG, much smaller than the
+// expansion), and the coefficients of the expansion are rational in those names.
 ex collected_trig_rational(const ex& e0) {
   GiNaC::exmap named;
-  const ex e = opaque(e0, named);
+  const ex e1 = opaque(e0, named);
   GiNaC::exmap back;
   for (const auto& [v, sym] : named) back[sym] = v;
   GiNaC::exset syms;
-  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+  for (GiNaC::const_preorder_iterator it = e1.preorder_begin(); it != e1.preorder_end(); ++it)
     if (GiNaC::is_a<GiNaC::symbol>(*it)) syms.insert(*it);
   GiNaC::exset trig_args;
-  trig_calls(e, trig_args);
+  trig_calls(e1, trig_args);
   const auto in_trig = [&](const ex& x) {
     return std::any_of(trig_args.begin(), trig_args.end(), [&](const ex& a) { return a.has(x); });
   };
   GiNaC::lst vars;
   for (const ex& x : syms)
-    if (e.is_polynomial(x) && !in_trig(x)) vars.append(x);
+    if (e1.is_polynomial(x) && !in_trig(x)) vars.append(x);
   TrigSymbols symbols;
+  SinCos sc;
+  const ex e = trig_as_symbols(e1, symbols, sc, back);
   FactorCache cache;
-  if (vars.nops() == 0) return trig_rational(e, symbols, cache).subs(back, GiNaC::subs_options::no_pattern);
+  if (vars.nops() == 0) return common_fraction(e, sc, cache).subs(back, GiNaC::subs_options::no_pattern);
   // The terms of the expansion grouped by their monomials in vars (what collect(..., true)
   // gives, without its recursion over every term).
   const ex c = e.expand();
@@ -385,7 +389,7 @@ ex collected_trig_rational(const ex& e0) {
     groups[mono] += coeff;
   }
   ex out = 0;
-  for (const auto& [mono, coeff] : groups) out += mono * trig_rational(coeff, symbols, cache);
+  for (const auto& [mono, coeff] : groups) out += mono * common_fraction(coeff, sc, cache);
   return out.subs(back, GiNaC::subs_options::no_pattern);
 }
 
