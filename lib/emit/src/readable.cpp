@@ -206,21 +206,21 @@ struct FactorCache {
 ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases) {
   std::vector<std::pair<ex, int>> bases;  // base (reduced), highest power
   struct Term {
-    ex num;
+    GiNaC::exvector num;  // factors
     std::vector<std::pair<std::size_t, int>> den;
   };
   std::vector<Term> terms;
   const ex x = sum.expand();
   for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::add>(x) ? x.nops() : 1); ++i) {
     const ex t = GiNaC::is_a<GiNaC::add>(x) ? x.op(i) : x;
-    Term term{1, {}};
+    Term term{{}, {}};
     for (std::size_t j = 0; j < (GiNaC::is_a<GiNaC::mul>(t) ? t.nops() : 1); ++j) {
       const ex f = GiNaC::is_a<GiNaC::mul>(t) ? t.op(j) : t;
       const bool reciprocal = GiNaC::is_a<GiNaC::power>(f) && GiNaC::is_a<GiNaC::numeric>(f.op(1)) &&
                               GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_integer() &&
                               GiNaC::ex_to<GiNaC::numeric>(f.op(1)).is_negative();
       if (!reciprocal) {
-        term.num *= f;
+        term.num.push_back(f);
         continue;
       }
       const int k = -GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_int();
@@ -243,14 +243,14 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
             GiNaC::ex_to<GiNaC::numeric>(g.op(1)).is_pos_integer())
           b = g.op(0), kb = k * GiNaC::ex_to<GiNaC::numeric>(g.op(1)).to_int();
         if (GiNaC::is_a<GiNaC::numeric>(b)) {
-          term.num *= GiNaC::pow(b, -kb);
+          term.num.push_back(GiNaC::pow(b, -kb));
           continue;
         }
         b = b.expand();
         std::size_t at = bases.size();
         for (std::size_t m = 0; m < bases.size() && at == bases.size(); ++m) {
           if (bases[m].first.is_equal(b)) at = m;
-          else if ((bases[m].first + b).is_zero()) at = m, term.num *= GiNaC::pow(-1, kb);
+          else if ((bases[m].first + b).is_zero()) at = m, term.num.push_back(GiNaC::pow(-1, kb));
         }
         if (at == bases.size()) bases.emplace_back(b, 0);
         bases[at].second = std::max(bases[at].second, kb);
@@ -259,15 +259,15 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
     }
     terms.push_back(std::move(term));
   }
-  ex num = 0;
+  GiNaC::exvector over;  // the terms over the common denominator
   for (const Term& t : terms) {
     std::vector<int> power(bases.size(), 0);
     for (const auto& [m, k] : t.den) power[m] += k;
-    ex f = t.num;
-    for (std::size_t m = 0; m < bases.size(); ++m) f *= GiNaC::pow(bases[m].first, bases[m].second - power[m]);
-    num += f;
+    GiNaC::exvector f = t.num;
+    for (std::size_t m = 0; m < bases.size(); ++m) f.push_back(GiNaC::pow(bases[m].first, bases[m].second - power[m]));
+    over.push_back(GiNaC::mul(f));
   }
-  num = reduce_squares(num, sc);
+  ex num = reduce_squares(GiNaC::add(over), sc);
   ex den = 1;
   for (auto& [b, k] : bases) {
     for (; k > 0; --k) {
@@ -377,19 +377,20 @@ ex collected_trig_rational(const ex& e0) {
       if (f.is_equal(v) || (GiNaC::is_a<GiNaC::power>(f) && f.op(0).is_equal(v))) return true;
     return false;
   };
-  std::map<ex, ex, GiNaC::ex_is_less> groups;  // monomial -> its coefficient
+  // (Products and sums built at once from their operands: one by one, each step would copy
+  // and sort what was built so far.)
+  std::map<ex, GiNaC::exvector, GiNaC::ex_is_less> groups;  // monomial -> the terms of its coefficient
   for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::add>(c) ? c.nops() : 1); ++i) {
     const ex t = GiNaC::is_a<GiNaC::add>(c) ? c.op(i) : c;
-    ex mono = 1, coeff = 1;
-    if (GiNaC::is_a<GiNaC::mul>(t)) {
-      for (std::size_t j = 0; j < t.nops(); ++j) (is_mono(t.op(j)) ? mono : coeff) *= t.op(j);
-    } else {
-      (is_mono(t) ? mono : coeff) = t;
+    GiNaC::exvector mono, coeff;
+    for (std::size_t j = 0; j < (GiNaC::is_a<GiNaC::mul>(t) ? t.nops() : 1); ++j) {
+      const ex f = GiNaC::is_a<GiNaC::mul>(t) ? t.op(j) : t;
+      (is_mono(f) ? mono : coeff).push_back(f);
     }
-    groups[mono] += coeff;
+    groups[GiNaC::mul(mono)].push_back(GiNaC::mul(coeff));
   }
   ex out = 0;
-  for (const auto& [mono, coeff] : groups) out += mono * common_fraction(coeff, sc, cache);
+  for (const auto& [mono, coeff] : groups) out += mono * common_fraction(GiNaC::add(coeff), sc, cache);
   return out.subs(back, GiNaC::subs_options::no_pattern);
 }
 
