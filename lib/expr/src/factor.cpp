@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <vector>
+
+#include "idapbc/expr/algebra.hpp"
 
 namespace idapbc::expr {
 
@@ -55,16 +58,12 @@ ex monomial(const std::vector<ex>& vars, const Exponents& a) {
   return m;
 }
 
-// A weight vector w (integers) under which every term has the same weight w . a, with
-// w[v] = 1 at some variable v (returned), the first such in the null space's basis; nullopt if
-// the terms have no such homogeneity.
-std::optional<std::pair<std::vector<numeric>, std::size_t>> unit_weight(const Terms& terms, std::size_t n) {
-  std::vector<std::vector<numeric>> rows;
-  for (std::size_t i = 1; i < terms.size(); ++i) {
-    std::vector<numeric> r(n);
-    for (std::size_t v = 0; v < n; ++v) r[v] = terms[i].second[v] - terms[0].second[v];
-    rows.push_back(std::move(r));
-  }
+// A weight vector w (integers) with w . r = 0 for every row r, with w[v] = 1 at some variable
+// v (returned) where `allowed` (all when empty), the first such in the null space's basis;
+// nullopt if there is none.
+std::optional<std::pair<std::vector<numeric>, std::size_t>> unit_weight_of_rows(std::vector<std::vector<numeric>> rows,
+                                                                                 std::size_t n,
+                                                                                 const std::vector<bool>& allowed = {}) {
   std::vector<std::size_t> pivots;  // pivot column of row k (reduced row echelon form)
   for (std::size_t col = 0; col < n && pivots.size() < rows.size(); ++col) {
     const std::size_t rank = pivots.size();
@@ -94,13 +93,24 @@ std::optional<std::pair<std::vector<numeric>, std::size_t>> unit_weight(const Te
     for (auto& x : w) x *= den, num = GiNaC::gcd(num, x);
     for (auto& x : w) x /= num;
     for (std::size_t v = 0; v < n; ++v)
-      if (abs(w[v]) == 1) {
+      if (abs(w[v]) == 1 && (allowed.empty() || allowed[v])) {
         if (w[v] < 0)
           for (auto& x : w) x = -x;
         return std::make_pair(w, v);
       }
   }
   return std::nullopt;
+}
+
+// A weight vector under which every term has the same weight w . a (see unit_weight_of_rows).
+std::optional<std::pair<std::vector<numeric>, std::size_t>> unit_weight(const Terms& terms, std::size_t n) {
+  std::vector<std::vector<numeric>> rows;
+  for (std::size_t i = 1; i < terms.size(); ++i) {
+    std::vector<numeric> r(n);
+    for (std::size_t v = 0; v < n; ++v) r[v] = terms[i].second[v] - terms[0].second[v];
+    rows.push_back(std::move(r));
+  }
+  return unit_weight_of_rows(std::move(rows), n);
 }
 
 // The factorization of p (expanded, a polynomial in `vars` with rational coefficients, terms
@@ -184,6 +194,163 @@ std::optional<ex> factor_weighted(const ex& p0) {
 ex factor(const ex& p) {
   if (auto f = factor_weighted(p)) return *f;
   return GiNaC::factor(p);
+}
+
+
+namespace {
+
+// What normal_weighted treats as a variable besides symbols: anything that is not a sum, a
+// product, an integer power, a symbol or a number (sin q, an unknown's call, a radical, ...).
+bool is_atom(const ex& e) {
+  if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e) || GiNaC::is_a<GiNaC::symbol>(e) ||
+      GiNaC::is_a<numeric>(e))
+    return false;
+  return !(GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<numeric>(e.op(1)) &&
+           GiNaC::ex_to<numeric>(e.op(1)).is_integer());
+}
+
+// The variables of e (symbols and atoms); `inside`: whether an atom holds a symbol or a
+// radical (a power that could fall together with another variable).
+void collect_variables(const ex& e, GiNaC::exset& vars, GiNaC::exset& inside, bool& radical) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    vars.insert(e);
+  } else if (is_atom(e)) {
+    vars.insert(e);
+    radical = radical || GiNaC::is_a<GiNaC::power>(e);
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (GiNaC::is_a<GiNaC::symbol>(*it)) inside.insert(*it);
+  } else if (!GiNaC::is_a<numeric>(e)) {
+    for (std::size_t i = 0; i < e.nops(); ++i) collect_variables(e.op(i), vars, inside, radical);
+  }
+}
+
+using Form = std::vector<numeric>;
+
+// The weight of e as a linear form L in the weights w of the variables (weight(e) = L . w),
+// every sum's terms required to weigh the same: a row L(term) - L(first term) for each, in
+// `rows`. Shared subexpressions are weighed once (kept alive in `seen`: op() of a sum or a
+// product may build a new object each time, whose address a later one could take).
+struct Weigher {
+  const std::vector<ex>& vars;
+  std::vector<std::vector<numeric>>& rows;
+  std::map<const GiNaC::basic*, std::pair<ex, Form>> seen;
+
+  Form operator()(const ex& e) {
+    const std::size_t n = vars.size();
+    if (GiNaC::is_a<numeric>(e)) return Form(n, 0);
+    if (GiNaC::is_a<GiNaC::symbol>(e) || is_atom(e)) {
+      Form l(n, 0);
+      for (std::size_t v = 0; v < n; ++v)
+        if (vars[v].is_equal(e)) l[v] = 1;
+      return l;
+    }
+    const GiNaC::basic* key = &GiNaC::ex_to<GiNaC::basic>(e);
+    if (auto it = seen.find(key); it != seen.end()) return it->second.second;
+    Form l(n, 0);
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+      const numeric k = GiNaC::ex_to<numeric>(e.op(1));
+      l = (*this)(e.op(0));
+      for (auto& x : l) x *= k;
+    } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+      for (std::size_t i = 0; i < e.nops(); ++i) {
+        const Form f = (*this)(e.op(i));
+        for (std::size_t v = 0; v < n; ++v) l[v] += f[v];
+      }
+    } else {  // a sum
+      l = (*this)(e.op(0));
+      for (std::size_t i = 1; i < e.nops(); ++i) {
+        Form f = (*this)(e.op(i));
+        bool same = true;
+        for (std::size_t v = 0; v < n; ++v) same = same && (f[v] - l[v]).is_zero();
+        if (same) continue;
+        for (std::size_t v = 0; v < n; ++v) f[v] -= l[v];
+        rows.push_back(std::move(f));
+      }
+    }
+    seen.emplace(key, std::make_pair(e, l));
+    return l;
+  }
+};
+
+// p (a polynomial in vars with rational coefficients) made weighted-homogeneous by the powers
+// of vars[at] whose lowest exponent is zero; its weight in `top`.
+std::optional<ex> homogenized(const ex& p, const std::vector<ex>& vars, const std::vector<numeric>& w,
+                              std::size_t at, numeric& top) {
+  Terms terms;
+  if (!terms_of(p.expand(), vars, terms)) return std::nullopt;
+  std::vector<numeric> weight;
+  for (const auto& [c, a] : terms) {
+    numeric s = 0;
+    for (std::size_t v = 0; v < vars.size(); ++v) s += w[v] * a[v];
+    weight.push_back(s);
+    if (weight.size() == 1 || s > top) top = s;
+  }
+  ex h = 0;
+  for (std::size_t j = 0; j < terms.size(); ++j)
+    h += terms[j].first * monomial(vars, terms[j].second) * GiNaC::pow(vars[at], top - weight[j]);
+  return h;
+}
+
+// A normal form in one variable fewer made homogeneous again factor by factor (GiNaC keeps a
+// normal form's denominator factored: the structure is kept), its weight added to `total`.
+std::optional<ex> homogenized_factors(const ex& f, const std::vector<ex>& vars, const std::vector<numeric>& w,
+                                      std::size_t at, numeric& total) {
+  GiNaC::exvector out;
+  for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::mul>(f) ? f.nops() : 1); ++i) {
+    const ex g = GiNaC::is_a<GiNaC::mul>(f) ? f.op(i) : f;
+    if (GiNaC::is_a<numeric>(g)) {
+      out.push_back(g);
+      continue;
+    }
+    ex base = g;
+    numeric k = 1;
+    if (GiNaC::is_a<GiNaC::power>(g) && GiNaC::is_a<numeric>(g.op(1)) && GiNaC::ex_to<numeric>(g.op(1)).is_integer())
+      base = g.op(0), k = GiNaC::ex_to<numeric>(g.op(1));
+    numeric top = 0;
+    const auto h = homogenized(base, vars, w, at, top);
+    if (!h) return std::nullopt;
+    out.push_back(GiNaC::pow(*h, k));
+    total += k * top;
+  }
+  return GiNaC::mul(out);
+}
+
+}  // namespace
+
+std::optional<ex> normal_weighted(const ex& e, std::size_t min_size) {
+  GiNaC::exset found, inside;
+  bool radical = false;
+  collect_variables(e, found, inside, radical);
+  if (found.empty() || radical) return std::nullopt;
+  const std::vector<ex> vars(found.begin(), found.end());
+  const std::size_t n = vars.size();
+  std::vector<std::vector<numeric>> rows;
+  Weigher weigh{vars, rows, {}};
+  const Form delta_form = weigh(e);
+  if (rows.empty()) return std::nullopt;  // no sum of two weights: nothing to gain
+  std::vector<bool> allowed(n);
+  for (std::size_t v = 0; v < n; ++v) allowed[v] = GiNaC::is_a<GiNaC::symbol>(vars[v]) && !inside.count(vars[v]);
+  const auto unit = unit_weight_of_rows(std::move(rows), n, allowed);
+  if (!unit) return std::nullopt;
+  const auto& [w, at] = *unit;
+  numeric delta = 0;
+  for (std::size_t v = 0; v < n; ++v) delta += delta_form[v] * w[v];
+  // e(x) = v^delta e(v = 1)(x_i v^-w_i), and the normal form of e(v = 1) made homogeneous again
+  // has no common factor (nor one v, whose lowest exponents are zero).
+  const ex smaller = e.subs(vars[at] == 1, GiNaC::subs_options::no_pattern);
+  const ex reduced = reduced_fraction(smaller, min_size);
+  numeric weight = 0;
+  const auto h = homogenized_factors(reduced, vars, w, at, weight);
+  if (!h) return std::nullopt;
+  const numeric shift = delta - weight;
+  if (!shift.is_integer()) return std::nullopt;  // not expected: the weights are integers
+  return *h * GiNaC::pow(vars[at], shift);
+}
+
+ex reduced_fraction(const ex& e, std::size_t min_size) {
+  if (tree_size(e, min_size) < min_size) return GiNaC::normal(e);
+  if (auto n = normal_weighted(e, min_size)) return *n;
+  return GiNaC::normal(e);
 }
 
 }  // namespace idapbc::expr

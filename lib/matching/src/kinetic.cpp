@@ -299,10 +299,10 @@ std::optional<Echelon> square_echelon(const std::vector<std::vector<ex>>& rows, 
     if (S[k][k].is_zero()) return std::nullopt;  // not expected: it is nonzero at the point
     for (std::size_t i = k + 1; i < r; ++i) {
       if (S[i][k].is_zero()) continue;
-      const ex f = GiNaC::normal(S[i][k] / S[k][k]);
+      const ex f = expr::reduced_fraction(S[i][k] / S[k][k]);
       S[i][k] = 0;
       for (std::size_t j = k + 1; j <= r; ++j)
-        if (!S[k][j].is_zero()) S[i][j] = GiNaC::normal(S[i][j] - f * S[k][j]);
+        if (!S[k][j].is_zero()) S[i][j] = expr::reduced_fraction(S[i][j] - f * S[k][j]);
     }
   }
   std::vector<ex> x(r);
@@ -310,7 +310,7 @@ std::optional<Echelon> square_echelon(const std::vector<std::vector<ex>>& rows, 
     ex v = S[k][r];
     for (std::size_t j = k + 1; j < r; ++j)
       if (!S[k][j].is_zero()) v -= S[k][j] * x[j];
-    x[k] = GiNaC::normal(v / S[k][k]);
+    x[k] = expr::reduced_fraction(v / S[k][k]);
   }
   // Every row (the ones left out too) at another point.
   std::vector<std::vector<ex>> residual;
@@ -418,10 +418,10 @@ std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& subs
     std::vector<ex> row;
     bool zero = true;
     for (unsigned l = 0; l < na; ++l) {
-      row.push_back(GiNaC::normal(k.A(r, l).subs(substitution, GiNaC::subs_options::no_pattern)));
+      row.push_back(expr::reduced_fraction(k.A(r, l).subs(substitution, GiNaC::subs_options::no_pattern)));
       zero = zero && row.back().is_zero();
     }
-    row.push_back(GiNaC::normal(k.b(r, 0).subs(substitution, GiNaC::subs_options::no_pattern)));
+    row.push_back(expr::reduced_fraction(k.b(r, 0).subs(substitution, GiNaC::subs_options::no_pattern)));
     zero = zero && row.back().is_zero();
     if (!zero) rows.push_back(std::move(row));
   }
@@ -440,7 +440,7 @@ std::optional<GiNaC::matrix> solve_J2(const Kinetic& k, const GiNaC::exmap& subs
   for (unsigned i = 0; i < J.rows(); ++i)
     for (unsigned j = 0; j < J.cols(); ++j) {
       if (j < i && (k.J2(i, j) + k.J2(j, i)).is_zero()) J(i, j) = -J(j, i);
-      else J(i, j) = GiNaC::normal(J(i, j));
+      else J(i, j) = expr::reduced_fraction(J(i, j));
     }
   return J;
 }

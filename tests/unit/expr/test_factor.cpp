@@ -78,5 +78,60 @@ TEST(Factor, NothingToTakeOutGoesToGinac) {
   EXPECT_FALSE(expr::factor_weighted(x * x - GiNaC::sqrt(GiNaC::numeric(2)) * x * y).has_value());
 }
 
+
+// The normal form through the smaller expression: equal to e, numerator and denominator
+// coprime, and GiNaC's normal form up to a constant factor.
+void expect_normal_form(const ex& e, const ex& n) {
+  const ex g = GiNaC::normal(e);
+  EXPECT_TRUE(GiNaC::normal(n - g).is_zero()) << n << " vs " << g;
+  const ex ours = n.numer_denom();
+  GiNaC::exmap repl;
+  const ex num = ours.op(0).expand().to_polynomial(repl), den = ours.op(1).expand().to_polynomial(repl);
+  EXPECT_TRUE(GiNaC::is_a<GiNaC::numeric>(GiNaC::gcd(num, den))) << n;
+  EXPECT_TRUE(GiNaC::is_a<GiNaC::numeric>(GiNaC::normal(n / g))) << n << " vs " << g;
+}
+
+TEST(NormalWeighted, HomogeneousThroughTheSmallerExpression) {
+  GiNaC::symbol a("a"), b("b"), k("k"), m("m"), q("q"), p("p");
+  const ex s = GiNaC::sin(q), c = GiNaC::cos(q);
+  const std::vector<ex> cases = {
+      // homogeneous in (a, b) and in k, sines and cosines as variables: a common factor to find
+      (a * a * k * s + b * b * k * c * c * s - 3 * a * b * k) * (a + b * c) /
+          ((a * a * k - 2 * b * b * k * s * s) * (a * a + 2 * a * b * c + b * b * c * c)),
+      // a sum of fractions over different denominators, a power of v to place (weight -1)
+      p * (a + b * s) / (a * a - b * b * c) - p * b / (a * (a - b * c)) + p * p * k / (m * (a + b)),
+      // an atom weighing nothing beside b, and a inside it: b is set to 1
+      (a * GiNaC::sin(a * m) + b) * (a - b) / (a * a - b * b),
+      // weights 1 and 2 (m weighs twice a), and the common factor (a^2 + m) once
+      (GiNaC::pow(a, 4) - m * m) / ((a * a + m) * (a * a + m * c)),
+  };
+  for (const ex& e : cases) {
+    const auto n = expr::normal_weighted(e);
+    ASSERT_TRUE(n.has_value()) << e;
+    expect_normal_form(e, *n);
+    expect_normal_form(e, expr::reduced_fraction(e, 0));
+  }
+}
+
+TEST(NormalWeighted, NothingToTakeOutGoesToGinac) {
+  GiNaC::symbol a("a"), b("b"), x("x");
+  const std::vector<ex> cases = {
+      (a + b * b + 1) / (a - b),  // no homogeneity
+      // homogeneous (a and sin(a x) weigh the same), but a is inside an atom, the other an atom
+      (a * GiNaC::sin(a * x) + a * a) / (GiNaC::pow(a, 3) + a * GiNaC::pow(GiNaC::sin(a * x), 2)),
+      // homogeneous, but with a radical among the atoms
+      (a + GiNaC::sqrt(a * b)) / (a * a - b * b),
+      a / b,  // no sum
+  };
+  for (const ex& e : cases) {
+    EXPECT_FALSE(expr::normal_weighted(e).has_value()) << e;
+    EXPECT_TRUE(expr::reduced_fraction(e, 0).is_equal(GiNaC::normal(e))) << e;
+  }
+  // small: GiNaC's normal as it is, although homogeneous
+  const ex h = (a * a - b * b) / (a - b);
+  ASSERT_TRUE(expr::normal_weighted(h).has_value());
+  EXPECT_TRUE(expr::reduced_fraction(h).is_equal(GiNaC::normal(h)));
+}
+
 }  // namespace
 }  // namespace idapbc

@@ -29,4 +29,25 @@ GiNaC::ex factor(const GiNaC::ex& p);
 // polynomial, or the check fails.
 std::optional<GiNaC::ex> factor_weighted(const GiNaC::ex& p);
 
+// A normal form of e (numerator over denominator without a common factor, as GiNaC::normal;
+// constant factors and the factored parts may be placed otherwise) through a smaller
+// expression, when e is weighted-homogeneous; nullopt when it is not (or holds a radical).
+//
+// Symbols and the atoms of e (what is not a sum, a product, an integer power or a number: sin q,
+// an unknown's call) are its variables. When every sum in e weighs the same in each of its terms
+// under a weight vector w with w_v = 1 for a symbol v not inside an atom (w found from those
+// equations), e is homogeneous: e(x) = v^d e(v = 1)(x_i v^(-w_i)), d the weight of e. The normal
+// form of e(v = 1), in one variable fewer (recursively), is made homogeneous again factor by
+// factor, each by the powers of v whose lowest exponent is zero, times v^(d - its weight):
+// minimal homogenizations of coprime polynomials are coprime, and none is divisible by v.
+// GiNaC's gcd slows steeply with the number of variables and the degrees, and the matching
+// equations of a mechanical system are homogeneous in its physical parameters (their units).
+// The smaller expression is normalized by reduced_fraction(., min_size).
+std::optional<GiNaC::ex> normal_weighted(const GiNaC::ex& e, std::size_t min_size = 0);
+
+// e as one reduced fraction: normal_weighted from min_size tree nodes on, else (and when it
+// finds nothing to take out) GiNaC::normal. Below that size GiNaC's normal is fast and the
+// weighing would cost as much.
+GiNaC::ex reduced_fraction(const GiNaC::ex& e, std::size_t min_size = 700);
+
 }  // namespace idapbc::expr
