@@ -13,6 +13,7 @@
 #include <algorithm>
 
 #include "idapbc/expr/algebra.hpp"
+#include "idapbc/expr/linear.hpp"
 #include "idapbc/expr/print.hpp"
 #include "idapbc/expr/zero_rows.hpp"
 #include "idapbc/matching/matching.hpp"
@@ -184,8 +185,8 @@ Mechanics mechanics(const solution::Solution& sol) {
   Mechanics k;
   k.Md = sol.kinetic && sol.kinetic->M_d ? *sol.kinetic->M_d : m.M_d;
   k.J2 = sol.kinetic && sol.kinetic->J_2 ? *sol.kinetic->J_2 : matrix(n, n);
-  k.Minv = normal_matrix(m.M.inverse());
-  k.Mdinv = normal_matrix(k.Md.inverse());
+  k.Minv = normal_matrix(expr::inverse(m.M));
+  k.Mdinv = normal_matrix(expr::inverse(k.Md));
   k.MdMinv = normal_matrix(k.Md.mul(k.Minv));
   k.pv = matrix(n, 1);
   for (unsigned i = 0; i < n; ++i) k.pv(i, 0) = m.spec.p[i];
