@@ -17,11 +17,14 @@ GiNaC::matrix of(const std::vector<std::vector<GiNaC::ex>>& rows) {
   return m;
 }
 
-TEST(LinearAlgebra, DeterminantEqualsGinacs) {
-  GiNaC::symbol x("x"), y("y"), c("c");
+// Nonsingular matrices with fractions, a root, exponential and trigonometric entries.
+std::vector<GiNaC::matrix> nonsingular() {
+  const GiNaC::symbol x("x"), y("y"), c("c");
   const GiNaC::ex s = GiNaC::sqrt(2 * x + 1);
-  const std::vector<GiNaC::matrix> cases = {
+  return {
       of({{1 / (x + 1), y / (x - c)}, {s, x * y / (y + 1)}}),
+      of({{GiNaC::numeric(117, 10), x * GiNaC::pow(GiNaC::cos(y), 3) / (5 * c)},
+          {x * GiNaC::pow(GiNaC::cos(y), 3) / (5 * c), GiNaC::pow(GiNaC::cos(y), 4) * x}}),
       of({{GiNaC::sin(x) / (1 + c), GiNaC::cos(x), 0},
           {1 / s, x / (y + 1), c},
           {GiNaC::exp(x), 1 / (x * x + 1), GiNaC::sin(x) * GiNaC::cos(x) / (y - 2)}}),
@@ -30,7 +33,10 @@ TEST(LinearAlgebra, DeterminantEqualsGinacs) {
           {1 / (x + 1), 0, c * s, 2},
           {5, 1 / (y - x), 0, x}}),
   };
-  for (const auto& m : cases) {
+}
+
+TEST(LinearAlgebra, DeterminantEqualsGinacs) {
+  for (const auto& m : nonsingular()) {
     const GiNaC::ex d = expr::determinant(m);
     EXPECT_TRUE(expr::vanishes(d - m.determinant())) << d;
     EXPECT_FALSE(expr::vanishes(d));
@@ -48,20 +54,9 @@ TEST(LinearAlgebra, SingularAndTrivialMatrices) {
 
 
 TEST(LinearAlgebra, InverseTimesTheMatrixIsTheIdentity) {
-  GiNaC::symbol x("x"), y("y"), c("c");
-  const GiNaC::ex s = GiNaC::sqrt(2 * x + 1);
-  const std::vector<GiNaC::matrix> cases = {
-      of({{x / y}}),
-      of({{GiNaC::numeric(117, 10), x * GiNaC::pow(GiNaC::cos(y), 3) / (5 * c)},
-          {x * GiNaC::pow(GiNaC::cos(y), 3) / (5 * c), GiNaC::pow(GiNaC::cos(y), 4) * x}}),
-      of({{GiNaC::sin(x) / (1 + c), GiNaC::cos(x), 0},
-          {1 / s, x / (y + 1), c},
-          {GiNaC::exp(x), 1 / (x * x + 1), GiNaC::sin(x) * GiNaC::cos(x) / (y - 2)}}),
-      of({{x / (y + 1), 3, 1 / (c + 1), 0},
-          {0, y, 0, 1 / x},
-          {1 / (x + 1), 0, c * s, 2},
-          {5, 1 / (y - x), 0, x}}),
-  };
+  GiNaC::symbol x("x"), y("y");
+  std::vector<GiNaC::matrix> cases = nonsingular();
+  cases.push_back(of({{x / y}}));
   for (const auto& m : cases) {
     const GiNaC::matrix inv = expr::inverse(m), one = inv.mul(m);
     for (unsigned i = 0; i < m.rows(); ++i)
