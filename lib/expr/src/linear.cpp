@@ -72,7 +72,7 @@ GiNaC::matrix inverse(const GiNaC::matrix& m) {
         }
         cofactor = ((i + j) % 2 == 0 ? 1 : -1) * minor.determinant();
       }
-      out(i, j) = GiNaC::normal(cofactor * lcms[j] / det).subs(repl, GiNaC::subs_options::no_pattern);
+      out(i, j) = (cofactor * lcms[j] / det).subs(repl, GiNaC::subs_options::no_pattern);
     }
   return out;
 }

@@ -12,10 +12,10 @@ namespace idapbc::expr {
 // brings a sum of many fractions to a common denominator.
 GiNaC::ex determinant(const GiNaC::matrix& m);
 
-// The inverse of a square matrix of expressions, each entry in rational normal form: the
-// adjugate of the cleared (polynomial) rows over their determinant, one normal form per entry.
-// GiNaC's inverse (a normal form at every elimination step) beyond 4 x 4, and for a singular
-// matrix (its error).
+// The inverse of a square matrix of expressions: the adjugate of the cleared (polynomial) rows
+// over their determinant, entry by entry, not brought to normal form (the caller's one normal
+// form per entry does it; GiNaC's inverse takes one at every elimination step). GiNaC's inverse
+// beyond 4 x 4, and for a singular matrix (its error).
 GiNaC::matrix inverse(const GiNaC::matrix& m);
 
 }  // namespace idapbc::expr
