@@ -265,19 +265,135 @@ class CompiledRows {
     for (const auto& r : plain) collect(r, symbols_, calls);
     for (const auto& [c, s] : calls_) symbols_.erase(s);
     program_ = common_subexpressions(plain);
+    numbers_ = NumericProgram::of(program_, symbols_, calls_);
   }
   // The rows' values at the next point (numbers, or whatever evalf leaves); throws at a pole.
   std::vector<GiNaC::ex> next(const std::vector<std::size_t>& which) {
+    // The inputs in the program's order (symbols, then calls), drawn as before.
+    std::vector<GiNaC::numeric> in(symbols_.size() + calls_.size());
+    for (auto& x : in) x = GiNaC::ex_to<GiNaC::numeric>(GiNaC::numeric(pick_(rng_), 1000).evalf());
+    if (numbers_)
+      if (auto out = numbers_->at(in, which)) return *out;
     GiNaC::exmap v;
-    for (const auto& s : symbols_) v[s] = GiNaC::numeric(pick_(rng_), 1000).evalf();
-    for (const auto& [c, s] : calls_) v[s] = GiNaC::numeric(pick_(rng_), 1000).evalf();
+    std::size_t k = 0;
+    for (const auto& s : symbols_) v[s] = in[k++];
+    for (const auto& c : calls_) v[c.second] = in[k++];
     for (const auto& [t, e] : program_.temporaries) v[t] = GiNaC::evalf(e.subs(v, GiNaC::subs_options::no_pattern));
     std::vector<GiNaC::ex> out;
-    for (std::size_t k : which) out.push_back(GiNaC::evalf(program_.outputs[k].subs(v, GiNaC::subs_options::no_pattern)));
+    for (std::size_t j : which) out.push_back(GiNaC::evalf(program_.outputs[j].subs(v, GiNaC::subs_options::no_pattern)));
     return out;
   }
 
  private:
+  // The program on floating numbers of the current precision, node by node (what evalf of the
+  // substituted temporaries computes, without building and evaluating an expression for each):
+  // sums, products, powers, numbers, constants and builtin functions; nullopt (of) for anything
+  // else, and then next() substitutes as before.
+  class NumericProgram {
+   public:
+    static std::optional<NumericProgram> of(const Program& program, const GiNaC::exset& symbols,
+                                            const std::map<GiNaC::ex, GiNaC::symbol, GiNaC::ex_is_less>& calls) {
+      NumericProgram p;
+      for (const auto& s : symbols) p.slot(s, Node{Kind::input, {}, 0, 0});
+      for (const auto& [c, s] : calls) p.slot(s, Node{Kind::input, {}, 0, 0});
+      p.inputs_ = p.nodes_.size();
+      try {
+        for (const auto& [t, e] : program.temporaries) p.index_.emplace(t, p.build(e));
+        for (const auto& e : program.outputs) p.outputs_.push_back(p.build(e));
+      } catch (const Unsupported&) {
+        return std::nullopt;
+      }
+      return p;
+    }
+    // nullopt when a node is not a number at this point (the substitution then decides, as
+    // before); throws at a pole.
+    std::optional<std::vector<GiNaC::ex>> at(const std::vector<GiNaC::numeric>& in,
+                                             const std::vector<std::size_t>& which) const {
+      std::vector<GiNaC::numeric> v(nodes_.size());
+      std::copy(in.begin(), in.end(), v.begin());
+      for (std::size_t i = inputs_; i < nodes_.size(); ++i) {
+        const Node& n = nodes_[i];
+        switch (n.kind) {
+          case Kind::input: break;
+          case Kind::number: v[i] = n.value; break;
+          case Kind::constant: v[i] = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(constants_[n.serial])); break;
+          case Kind::add: {
+            GiNaC::numeric r = v[n.args[0]];
+            for (std::size_t k = 1; k < n.args.size(); ++k) r += v[n.args[k]];
+            v[i] = r;
+            break;
+          }
+          case Kind::mul: {
+            GiNaC::numeric r = v[n.args[0]];
+            for (std::size_t k = 1; k < n.args.size(); ++k) r *= v[n.args[k]];
+            v[i] = r;
+            break;
+          }
+          case Kind::powi: v[i] = v[n.args[0]].power(n.value); break;
+          case Kind::call:
+          case Kind::other: {
+            GiNaC::exvector args;
+            for (int a : n.args) args.push_back(v[a]);
+            const GiNaC::ex f = GiNaC::evalf(n.kind == Kind::call ? GiNaC::ex(GiNaC::function(n.serial, args))
+                                                                   : GiNaC::pow(args[0], args[1]));
+            if (!GiNaC::is_a<GiNaC::numeric>(f)) return std::nullopt;
+            v[i] = GiNaC::ex_to<GiNaC::numeric>(f);
+            break;
+          }
+        }
+      }
+      std::vector<GiNaC::ex> out;
+      for (std::size_t k : which) out.push_back(v[outputs_[k]]);
+      return out;
+    }
+
+   private:
+    struct Unsupported {};
+    enum class Kind { input, number, constant, add, mul, powi, call, other };
+    struct Node {
+      Kind kind;
+      std::vector<int> args;
+      GiNaC::numeric value;  // number; the exponent of powi
+      unsigned serial;       // call: the function's; constant: its index in constants_
+    };
+    std::vector<Node> nodes_;
+    std::size_t inputs_ = 0;
+    std::map<GiNaC::ex, int, GiNaC::ex_is_less> index_;
+    std::vector<int> outputs_;
+    std::vector<GiNaC::ex> constants_;
+
+    int slot(const GiNaC::ex& e, Node n) {
+      nodes_.push_back(std::move(n));
+      const int i = static_cast<int>(nodes_.size() - 1);
+      index_.emplace(e, i);
+      return i;
+    }
+    int build(const GiNaC::ex& e) {
+      if (auto it = index_.find(e); it != index_.end()) return it->second;
+      if (GiNaC::is_a<GiNaC::numeric>(e)) return slot(e, Node{Kind::number, {}, GiNaC::ex_to<GiNaC::numeric>(e), 0});
+      if (GiNaC::is_a<GiNaC::constant>(e)) {  // Pi: evaluated in the precision of the point
+        constants_.push_back(e);
+        return slot(e, Node{Kind::constant, {}, 0, static_cast<unsigned>(constants_.size() - 1)});
+      }
+      std::vector<int> args;
+      if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+        for (std::size_t k = 0; k < e.nops(); ++k) args.push_back(build(e.op(k)));
+        return slot(e, Node{GiNaC::is_a<GiNaC::add>(e) ? Kind::add : Kind::mul, std::move(args), 0, 0});
+      }
+      if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+          GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer())
+        return slot(e, Node{Kind::powi, {build(e.op(0))}, GiNaC::ex_to<GiNaC::numeric>(e.op(1)), 0});
+      if (GiNaC::is_a<GiNaC::power>(e))  // sqrt(x), x^y: the power of its operands' values
+        return slot(e, Node{Kind::other, {build(e.op(0)), build(e.op(1))}, 0, 0});
+      if (GiNaC::is_a<GiNaC::function>(e) && !GiNaC::is_a<GiNaC::fderivative>(e) && is_builtin_function(e)) {
+        for (std::size_t k = 0; k < e.nops(); ++k) args.push_back(build(e.op(k)));
+        return slot(e, Node{Kind::call, std::move(args), 0, GiNaC::ex_to<GiNaC::function>(e).get_serial()});
+      }
+      throw Unsupported{};  // a symbol that is no input, an unknown's call, ...
+    }
+  };
+
+  std::optional<NumericProgram> numbers_;
   std::map<GiNaC::ex, GiNaC::symbol, GiNaC::ex_is_less> calls_;  // normalized call -> input
   GiNaC::exset symbols_;
   Program program_;

@@ -51,3 +51,16 @@ TEST(ZeroRows, OneNonzeroRowEndsTheTest) {
   auto ev = expr::rows_zero_evidence({x - y, x - x}, 2000, true);
   EXPECT_FALSE(ev[0].has_value());
 }
+
+TEST(ZeroRows, ConstantsInThePointsPrecision) {
+  // Zero only if Pi is evaluated to the 50 digits of the points (a 17-digit Pi leaves 1e-16).
+  const long digits = GiNaC::Digits;
+  GiNaC::Digits = 64;  // the literal read to all of its digits
+  const ex pi50 = GiNaC::numeric("3.1415926535897932384626433832795028841971693993751058209749445923");
+  GiNaC::Digits = digits;
+  const ex row = (GiNaC::Pi - pi50) * GiNaC::pow(x + y + 1, 4).expand() + GiNaC::sqrt(x) * (GiNaC::Pi - pi50);
+  ASSERT_GE(expr::tree_size(row), 10u);
+  auto ev = expr::rows_zero_evidence({row, row + GiNaC::numeric(1, 1000000) * x}, 10, false);
+  EXPECT_EQ(ev[0], Evidence::numeric);
+  EXPECT_FALSE(ev[1].has_value());
+}
