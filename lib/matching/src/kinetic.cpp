@@ -227,8 +227,13 @@ std::optional<Dense> values_at_a_point(const std::vector<std::vector<ex>>& rows,
         if (GiNaC::is_a<GiNaC::symbol>(*it)) symbols.insert(*it);
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> pick(300, 2300);
+  // The coordinates as floating numbers of evaluate's 30 digits: exact rationals raised to the
+  // high powers of a controller's entries make numbers of many digits before evalf.
   GiNaC::exmap point;
-  for (const auto& x : symbols) point[x] = GiNaC::numeric(pick(rng), 1000);
+  const long digits = GiNaC::Digits;
+  GiNaC::Digits = 30;
+  for (const auto& x : symbols) point[x] = GiNaC::numeric(pick(rng), 1000).evalf();
+  GiNaC::Digits = digits;
   Dense out;
   for (const auto& row : rows) {
     out.emplace_back();
