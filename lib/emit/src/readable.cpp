@@ -409,14 +409,20 @@ std::pair<ex, std::string> Shortener::chosen(const ex& e) {
   const auto add = [&](const ex& f) { forms.emplace_back(f, expr::print(f)); };
   ex base = e;
   std::size_t base_length = forms.front().second.size();
-  if (has_trig(e))
+  const bool trig = has_trig(e);
+  // The collected form only for long expressions (what a reader cannot take in): it costs
+  // normal forms. When it is under half the expression's length, the sums rewritten one by one
+  // (trig_shorter) are not tried: they keep the expression's shape, and only shorten it.
+  std::optional<std::pair<ex, std::string>> collected;
+  if (trig && base_length > kLong && expr::tree_size(e, 4000) < 4000)
+    if (auto t = expr::cas_attempt([&] { return collected_trig_rational(e); })) collected.emplace(*t, expr::print(*t));
+  const bool far_shorter = collected && 2 * collected->second.size() < base_length;
+  if (trig && !far_shorter)
     if (auto t = expr::cas_attempt([&] { return trig_shorter(e, trig_); })) {
       add(*t);
       if (forms.back().second.size() < base_length) base = *t, base_length = forms.back().second.size();
     }
-  // Only for long expressions (what a reader cannot take in): it costs normal forms.
-  if (has_trig(e) && base_length > kLong && expr::tree_size(e, 4000) < 4000)
-    if (auto t = expr::cas_attempt([&] { return collected_trig_rational(e); })) add(*t);
+  if (collected && base_length > kLong) forms.push_back(std::move(*collected));
   ex last = base;
   if (auto r = expr::cas_attempt([&] { return canonical_radicals(base); })) add(last = *r);
   if (expr::tree_size(last, kCollectSize) < kCollectSize) add(last = GiNaC::collect_common_factors(last));
