@@ -1,6 +1,8 @@
 // Expansion of sin/cos of sums and small integer multiples (see algebra.hpp).
 #include "idapbc/expr/algebra.hpp"
 
+#include <vector>
+
 namespace idapbc::expr {
 
 namespace {
@@ -102,12 +104,20 @@ GiNaC::ex reduce_square_powers(const GiNaC::ex& p, const GiNaC::symbol& s, const
   if (!r.has(s)) return r;
   const int d = r.degree(s);
   if (d < 2) return r;
-  GiNaC::ex out = 0;
-  for (int n = 0; n <= d; ++n) {
-    const GiNaC::ex c = r.coeff(s, n);
-    if (!c.is_zero()) out += c * GiNaC::pow(square, n / 2) * GiNaC::pow(s, n % 2);
+  // The coefficient of each power of s, its terms gathered in one pass over the sum (coeff(s, n)
+  // for every n would pass over it d + 1 times).
+  std::vector<GiNaC::exvector> by_power(static_cast<std::size_t>(d) + 1);
+  for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::add>(r) ? r.nops() : 1); ++i) {
+    const GiNaC::ex t = GiNaC::is_a<GiNaC::add>(r) ? r.op(i) : r;
+    const int n = t.degree(s);
+    by_power[static_cast<std::size_t>(n)].push_back(n == 0 ? t : t.coeff(s, n));
   }
-  return out.expand();
+  GiNaC::exvector out;
+  for (int n = 0; n <= d; ++n) {
+    const GiNaC::ex c = GiNaC::add(by_power[static_cast<std::size_t>(n)]);
+    if (!c.is_zero()) out.push_back(c * GiNaC::pow(square, n / 2) * GiNaC::pow(s, n % 2));
+  }
+  return GiNaC::ex(GiNaC::add(out)).expand();
 }
 
 }  // namespace idapbc::expr
