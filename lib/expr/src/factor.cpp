@@ -209,8 +209,9 @@ bool is_atom(const ex& e) {
            GiNaC::ex_to<numeric>(e.op(1)).is_integer());
 }
 
-// The variables of e (symbols and atoms); `inside`: whether an atom holds a symbol or a
-// radical (a power that could fall together with another variable).
+// The variables of e (symbols and atoms), the symbols inside atoms (`inside`: never set to 1),
+// and whether an atom is a radical (`radical`: a power that could fall together with another
+// variable, as sqrt(x)^2 with x).
 void collect_variables(const ex& e, GiNaC::exset& vars, GiNaC::exset& inside, bool& radical) {
   if (GiNaC::is_a<GiNaC::symbol>(e)) {
     vars.insert(e);
