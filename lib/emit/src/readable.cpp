@@ -288,10 +288,9 @@ using TrigSymbols = std::map<ex, std::pair<GiNaC::symbol, GiNaC::symbol>, GiNaC:
 
 // The sines and cosines of e named by symbols: sin a -> s and cos a -> c, one pair per argument
 // a (`symbols`, shared by the coefficients of one expression, so that FactorCache, keyed by
-// bases in these symbols, is shared too). `sc` gets the pairs, `back` the way back.
-ex trig_as_symbols(const ex& e, TrigSymbols& symbols, SinCos& sc, GiNaC::exmap& back) {
-  GiNaC::exset args;
-  trig_calls(e, args);
+// bases in these symbols, is shared too). `args`: the arguments of e's sines and cosines
+// (trig_calls). `sc` gets the pairs, `back` the way back.
+ex trig_as_symbols(const ex& e, const GiNaC::exset& args, TrigSymbols& symbols, SinCos& sc, GiNaC::exmap& back) {
   GiNaC::exmap to;
   for (const ex& a : args) {
     auto it = symbols.find(a);
@@ -366,7 +365,7 @@ ex collected_trig_rational(const ex& e0) {
     if (e1.is_polynomial(x) && !in_trig(x)) vars.append(x);
   TrigSymbols symbols;
   SinCos sc;
-  const ex e = trig_as_symbols(e1, symbols, sc, back);
+  const ex e = trig_as_symbols(e1, trig_args, symbols, sc, back);
   FactorCache cache;
   if (vars.nops() == 0) return common_fraction(e, sc, cache).subs(back, GiNaC::subs_options::no_pattern);
   // The terms of the expansion grouped by their monomials in vars (what collect(..., true)

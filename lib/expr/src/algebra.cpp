@@ -314,7 +314,7 @@ class CompiledRows {
       for (std::size_t i = inputs_; i < nodes_.size(); ++i) {
         const Node& n = nodes_[i];
         switch (n.kind) {
-          case Kind::input: break;
+          case Kind::input: break;  // not reached: the inputs are the first nodes
           case Kind::number: v[i] = n.value; break;
           case Kind::constant: v[i] = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(constants_[n.serial])); break;
           case Kind::add: {
