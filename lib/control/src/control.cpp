@@ -339,7 +339,7 @@ std::optional<Controller> build(const solution::Solution& sol, const Deadline& d
   // The certificate: grad H_d(x*) = 0, the Hessian positive definite (proved), the closed loop
   // matched. Only then is there a law to emit.
   if (eq.assignable) c.chosen = std::move(chosen);
-  if (c.chosen) eq.region = detail::estimate_region(sol, *c.chosen, eq, deadline);
+  if (c.chosen) eq.region = detail::start_region(sol, *c.chosen, eq, deadline);
   if (eq.assignable && eq.ill_conditioned)
     c.warnings.push_back({"ill_conditioned", m.spec.equilibrium_where,
                           fmt::format("x* is a strict minimum of H_d, but an ill-conditioned one: the "

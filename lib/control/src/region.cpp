@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
+#include <system_error>
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/compile.hpp"
@@ -22,6 +24,12 @@ using GiNaC::ex;
 struct Validity {
   RegionLimit kind;
   ex f;
+};
+
+// What the sampling needs of a validity function (plain numbers: it runs on a thread of its own,
+// which must touch no GiNaC object).
+struct Check {
+  RegionLimit kind;
   double sign = 1;
   double floor = 0;
 };
@@ -163,7 +171,7 @@ struct Sample {
 class Ray {
  public:
   Ray(const expr::Compiled& f, const std::vector<double>& x_star, const std::vector<double>& scale,
-      const std::vector<Validity>& checks, std::size_t md_size, double H_star, std::size_t& samples)
+      const std::vector<Check>& checks, std::size_t md_size, double H_star, std::size_t& samples)
       : f_(f),
         x_star_(x_star),
         scale_(scale),
@@ -246,7 +254,7 @@ class Ray {
   const expr::Compiled& f_;
   const std::vector<double>& x_star_;
   const std::vector<double>& scale_;
-  const std::vector<Validity>& checks_;
+  const std::vector<Check>& checks_;
   std::size_t md_;
   double H_star_;
   std::size_t& samples_;
@@ -266,9 +274,67 @@ Region not_estimated(std::string why) {
   return r;
 }
 
+// The sampling's whole input: the compiled H_d, gradient, validity functions and M_d's upper
+// triangle (outputs in that order), x* and the scales, the values at x*. No GiNaC object.
+struct Sampling {
+  expr::Compiled f;
+  std::vector<double> x_star, scale, at_star;
+  std::vector<Check> checks;
+  std::size_t md = 0;
+  RegionOptions o;
+  Deadline deadline;
+};
+
+// The region as sampled, the limiting expression left to the thread that finishes it (`which`:
+// the validity function that set the limit, if one did).
+struct Sampled {
+  Region region;
+  int which = -1;
+  bool timed_out = false;
+};
+
+Sampled sample(const Sampling& job);
+
 }  // namespace
+}  // namespace idapbc::control::detail
+
+namespace idapbc::control {
+
+using detail::Sampled;
+using detail::not_estimated;
+
+struct PendingRegion::State {
+  std::optional<Region> region;   // once finished
+  std::future<Sampled> sampling;  // until then
+  std::vector<GiNaC::ex> limits;  // the validity functions, for the limiting expression
+};
+
+PendingRegion::PendingRegion(Region r) : state_(std::make_shared<State>()) { state_->region = std::move(r); }
+
+const Region& PendingRegion::operator*() const {
+  State& s = *state_;
+  if (!s.region) {
+    Sampled out = s.sampling.get();
+    if (out.timed_out) {
+      s.region = not_estimated("the time limit was reached");
+    } else {
+      if (out.which >= 0) out.region.limit_expression = s.limits[static_cast<std::size_t>(out.which)];
+      s.region = std::move(out.region);
+    }
+    s.limits.clear();
+  }
+  return *s.region;
+}
+
+}  // namespace idapbc::control
+
+namespace idapbc::control::detail {
 
 Region estimate_region(const RegionProblem& p, const Deadline& deadline, const RegionOptions& o) {
+  return *start_region(p, deadline, o);
+}
+
+PendingRegion start_region(const RegionProblem& p, const Deadline& deadline, const RegionOptions& o) {
   const auto& x = p.coordinates;
   const std::size_t n = x.size();
   auto values = [&](const ex& e) { return e.subs(p.parameters, GiNaC::subs_options::no_pattern); };
@@ -319,13 +385,37 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
   // left out (sign 0).
   std::vector<double> out(compiled->size());
   (*compiled)(x_star.data(), out.data());
-  const double H_star = out[0];
-  if (!std::isfinite(H_star)) return not_estimated("H_d(x*) is not finite at the parameter values");
-  for (std::size_t k = 0; k < checks.size(); ++k) {
-    double v = out[1 + n + k];
-    checks[k].sign = !std::isfinite(v) || v == 0 ? 0 : v > 0 ? 1 : -1;
-    checks[k].floor = o.floor * std::abs(v);
+  if (!std::isfinite(out[0])) return not_estimated("H_d(x*) is not finite at the parameter values");
+  auto job = std::make_shared<Sampling>(Sampling{std::move(*compiled), std::move(x_star), std::move(scale), out,
+                                                 {}, md, o, deadline});
+  auto state = std::make_shared<PendingRegion::State>();
+  for (const auto& c : checks) {
+    double v = out[1 + n + job->checks.size()];
+    job->checks.push_back({c.kind, !std::isfinite(v) || v == 0 ? 0.0 : v > 0 ? 1.0 : -1.0, o.floor * std::abs(v)});
+    state->limits.push_back(c.f);
   }
+  // On a thread of its own when one can be started (the answer is the same either way).
+  auto run = [job] { return sample(*job); };
+  try {
+    state->sampling = std::async(std::launch::async, run);
+  } catch (const std::system_error&) {
+    state->sampling = std::async(std::launch::deferred, run);
+  }
+  return PendingRegion(std::move(state));
+}
+
+namespace {
+
+Sampled sample(const Sampling& job) try {
+  const std::vector<double>& x_star = job.x_star;
+  const std::vector<double>& scale = job.scale;
+  const std::vector<double>& out = job.at_star;
+  const std::vector<Check>& checks = job.checks;
+  const expr::Compiled* compiled = &job.f;
+  const RegionOptions& o = job.o;
+  const Deadline& deadline = job.deadline;
+  const std::size_t n = x_star.size(), md = job.md;
+  const double H_star = out[0];
 
   Region r;
   r.radius = o.radius;
@@ -461,7 +551,6 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
   r.rays = dirs.size();
 
   r.estimated = true;
-  if (which >= 0) r.limit_expression = checks[static_cast<std::size_t>(which)].f;
   r.limit_level = best;
   r.level = o.margin * best;
   // Where each ray crosses the level c: H_d increases on [0, t_end] and exceeds c at t_end.
@@ -482,11 +571,15 @@ Region estimate_region(const RegionProblem& p, const Deadline& deadline, const R
     }
     if (dirs[k] == best_dir) r.boundary_point = y;
   }
-  return r;
+  return {std::move(r), which, false};
+} catch (const Timeout&) {
+  return {Region(), -1, true};
 }
 
-Region estimate_region(const solution::Solution& s, const Law& law, const Equilibrium& e,
-                       const Deadline& deadline) {
+}  // namespace
+
+PendingRegion start_region(const solution::Solution& s, const Law& law, const Equilibrium& e,
+                           const Deadline& deadline) {
   const model::Model& m = s.pfaffian.matching.model;
   RegionProblem p;
   p.H_d = law.H_d;
@@ -503,11 +596,7 @@ Region estimate_region(const solution::Solution& s, const Law& law, const Equili
   p.parameters = m.parameter_values;
   p.positive = m.spec.positive;
   p.nonzero = m.spec.nonzero;
-  try {
-    return estimate_region(p, deadline);
-  } catch (const Timeout&) {
-    return not_estimated("the time limit was reached");
-  }
+  return start_region(p, deadline);
 }
 
 }  // namespace idapbc::control::detail

@@ -67,13 +67,20 @@ struct RegionOptions {
   int bisections = 24;
 };
 
+// The estimate started: everything that takes computer algebra (the validity functions, the
+// compiled program, the values at x*) done here, the sampling along the rays (plain floating
+// point) on a second thread; PendingRegion waits for it when read. A time limit reached while
+// sampling leaves the region not estimated.
+PendingRegion start_region(const RegionProblem& p, const Deadline& deadline, const RegionOptions& o = {});
+
+// The same, waited for.
 Region estimate_region(const RegionProblem& p, const Deadline& deadline,
                        const RegionOptions& o = {});
 
 // The problem for a chosen law of the control stage: H_d and u of `law`, the plant's H (PCH)
 // or M^-1 (mechanical) scanned too, and M_d (the kinetic stage's, else the model's) for
 // mechanical specs; a time limit reached here leaves the region not estimated.
-Region estimate_region(const solution::Solution& s, const Law& law, const Equilibrium& e,
-                       const Deadline& deadline);
+PendingRegion start_region(const solution::Solution& s, const Law& law, const Equilibrium& e,
+                           const Deadline& deadline);
 
 }  // namespace idapbc::control::detail

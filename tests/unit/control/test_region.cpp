@@ -198,6 +198,38 @@ TEST(Region, SameAnswerEveryRun) {
   EXPECT_EQ(a.samples, b.samples);
 }
 
+TEST(Region, StartedOnAnotherThreadTheSameAsWaitedFor) {
+  // The sampling runs on a second thread; reading the region waits for it. The answer, the
+  // limiting expression built on reading, is the one of the estimate waited for at once, and
+  // copies read the one estimate.
+  GiNaC::symbol x("x"), y("y");
+  RegionProblem p;
+  p.H_d = GiNaC::pow(x, 2) / 2 + GiNaC::pow(y, 2) / 2 + x * y / 3;
+  p.scanned = {1 / (x - 1)};
+  p.coordinates = {x, y};
+  p.point = {{x, 0}, {y, 0}};
+  const auto a = estimate_region(p, Deadline());
+  control::PendingRegion started = control::detail::start_region(p, Deadline());
+  const control::PendingRegion copy = started;
+  ASSERT_TRUE(copy.has_value());
+  ASSERT_TRUE(copy->estimated) << copy->reason;
+  EXPECT_EQ(copy->limited_by, RegionLimit::denominator);
+  ASSERT_TRUE(copy->limit_expression.has_value());
+  EXPECT_TRUE((*copy->limit_expression - (x - 1)).is_zero()) << *copy->limit_expression;
+  EXPECT_EQ(&*copy, &*started);
+  EXPECT_EQ(started->level, a.level);
+  EXPECT_EQ(started->boundary_point, a.boundary_point);
+  EXPECT_EQ(started->samples, a.samples);
+  EXPECT_FALSE(control::PendingRegion().has_value());
+}
+
+TEST(Region, TimeLimitWhileSamplingLeavesItNotEstimated) {
+  GiNaC::symbol x("x");
+  auto r = estimate_region(one_dimensional(x, GiNaC::pow(x, 2) / 2), Deadline::passed());
+  EXPECT_FALSE(r.estimated);
+  EXPECT_EQ(r.reason, "the time limit was reached");
+}
+
 TEST(Region, ReportedWithEveryChosenLaw) {
   auto r =
       pipeline::run_solve({"t.yaml",

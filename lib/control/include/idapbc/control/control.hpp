@@ -19,6 +19,7 @@
 
 #include <ginac/ginac.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,26 @@ struct Region {
   double radius = 0;              // the sampling box: |x_i - x*_i| <= radius max(|x*_i|, 1)
 };
 
+// The region estimate, whose sampling (floating-point work on a compiled program, no computer
+// algebra) may still run on a second thread while the caller goes on (the results are printed
+// meanwhile); reading it waits for that thread. The answer is the one computed in place. Copies
+// share the one estimate; read it on the thread that uses GiNaC (finishing it builds the
+// limiting expression).
+class PendingRegion {
+ public:
+  struct State;  // region.cpp
+  PendingRegion() = default;
+  PendingRegion(Region r);
+  explicit PendingRegion(std::shared_ptr<State> s) : state_(std::move(s)) {}
+  bool has_value() const { return state_ != nullptr; }
+  explicit operator bool() const { return has_value(); }
+  const Region& operator*() const;  // waits for the sampling
+  const Region* operator->() const { return &**this; }
+
+ private:
+  std::shared_ptr<State> state_;
+};
+
 // H_d and u for one choice of Phi.
 struct Law {
   GiNaC::ex H_d;
@@ -93,7 +114,7 @@ struct Equilibrium {
   Evidence grad_verified_by = Evidence::none;
   std::optional<bool> hessian_positive;  // proved at the parameter values (definite.hpp)
   bool hessian_exact = false;         // proved in rational arithmetic (else 60 digits, margin)
-  std::optional<Region> region;       // region of attraction (region.hpp), with a chosen law only
+  PendingRegion region;               // region of attraction (region.hpp), with a chosen law only
   std::vector<double> eigenvalues;    // of the Hessian of H_d at x*, ascending (for people)
   bool ill_conditioned = false;       // smallest/largest eigenvalue below kIllConditioned
   std::vector<std::vector<double>> restricted_hessian;  // on the kernel of d xi(x*)
