@@ -270,9 +270,20 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
   ex num = reduce_squares(GiNaC::add(over), sc);
   ex den = 1;
   for (auto& [b, k] : bases) {
-    for (; k > 0; --k) {
+    // A symbol divides the numerator as often as it divides its every term, expanded: only so
+    // many divisions are made (a failing one is a long division in another variable).
+    int times = k;
+    if (GiNaC::is_a<GiNaC::symbol>(b)) {
+      const ex e = num.expand();
+      for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::add>(e) ? e.nops() : 1) && times > 0; ++i)
+        times = std::max(0, std::min(times, (GiNaC::is_a<GiNaC::add>(e) ? e.op(i) : e).ldegree(b)));
+    }
+    for (; k > 0 && times > 0; --k, --times) {
       ex q;
-      const bool divides = expr::cas_attempt([&] { return GiNaC::divide(num, b, q); }).value_or(false);
+      const bool divides =
+          GiNaC::is_a<GiNaC::symbol>(b)
+              ? expr::divide_by_symbol(num, GiNaC::ex_to<GiNaC::symbol>(b), q)
+              : expr::cas_attempt([&] { return GiNaC::divide(num, b, q); }).value_or(false);
       if (!divides) break;
       num = q;
     }

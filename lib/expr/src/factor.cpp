@@ -354,4 +354,89 @@ ex reduced_fraction(const ex& e, std::size_t min_size) {
   return GiNaC::normal(e);
 }
 
+namespace {
+
+// GiNaC's get_first_symbol: the first symbol met in the operands of sums and products and in
+// the bases of powers.
+bool first_symbol(const ex& e, ex& x) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    x = e;
+    return true;
+  }
+  if (GiNaC::is_exactly_a<GiNaC::add>(e) || GiNaC::is_exactly_a<GiNaC::mul>(e)) {
+    for (std::size_t i = 0; i < e.nops(); ++i)
+      if (first_symbol(e.op(i), x)) return true;
+  } else if (GiNaC::is_exactly_a<GiNaC::power>(e)) {
+    return first_symbol(e.op(0), x);
+  }
+  return false;
+}
+
+// GiNaC's divide(a, y, q, false), step for step in what it builds.
+bool symbol_quotient(const ex& a, const ex& y, ex& q) {
+  if (a.is_zero()) {
+    q = 0;
+    return true;
+  }
+  if (GiNaC::is_exactly_a<GiNaC::numeric>(a)) return false;
+  if (a.is_equal(y)) {
+    q = 1;
+    return true;
+  }
+  if (GiNaC::is_exactly_a<GiNaC::mul>(a)) {
+    // The first factor y divides, divided (GiNaC goes on to the expansion when none does,
+    // whose division then fails: y is prime).
+    for (std::size_t i = 0; i < a.nops(); ++i) {
+      ex r;
+      if (!symbol_quotient(a.op(i), y, r)) continue;
+      GiNaC::exvector v;
+      for (std::size_t j = 0; j < a.nops(); ++j) v.push_back(j == i ? r : a.op(j));
+      q = GiNaC::mul(v);
+      return true;
+    }
+    return false;
+  }
+  if (GiNaC::is_exactly_a<GiNaC::power>(a)) {
+    ex r;
+    if (!symbol_quotient(a.op(0), y, r)) return false;
+    q = r * GiNaC::pow(a.op(0), GiNaC::ex_to<GiNaC::numeric>(a.op(1)).to_int() - 1);
+    return true;
+  }
+  ex x = y;
+  first_symbol(a, x);
+  const ex r = a.expand();
+  if (r.is_zero()) {
+    q = 0;
+    return true;
+  }
+  // The coefficients of the powers of x, highest first.
+  std::map<int, GiNaC::exvector, std::greater<int>> parts;
+  for (std::size_t i = 0; i < (GiNaC::is_exactly_a<GiNaC::add>(r) ? r.nops() : 1); ++i) {
+    const ex t = GiNaC::is_exactly_a<GiNaC::add>(r) ? r.op(i) : r;
+    const int d = t.degree(x);
+    parts[d].push_back(t.coeff(x, d));
+  }
+  GiNaC::exvector v;
+  if (x.is_equal(y)) {
+    // The coefficient is divided by 1: each power of y lowered by one, none of degree 0 left.
+    if (parts.count(0)) return false;
+    for (const auto& [d, c] : parts) v.push_back(GiNaC::add(c) * GiNaC::pow(x, d - 1));
+  } else {
+    for (const auto& [d, c] : parts) {
+      ex t;
+      if (!symbol_quotient(GiNaC::add(c), y, t)) return false;
+      v.push_back(t * GiNaC::pow(x, d));
+    }
+  }
+  q = GiNaC::add(v);
+  return true;
+}
+
+}  // namespace
+
+bool divide_by_symbol(const ex& a, const GiNaC::symbol& y, ex& q) {
+  if (!a.info(GiNaC::info_flags::rational_polynomial)) return false;
+  return symbol_quotient(a, y, q);
+}
+
 }  // namespace idapbc::expr

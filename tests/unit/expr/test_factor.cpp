@@ -5,6 +5,7 @@
 
 #include "idapbc/expr/algebra.hpp"
 #include "idapbc/expr/factor.hpp"
+#include "idapbc/expr/print.hpp"
 
 namespace idapbc {
 namespace {
@@ -131,6 +132,48 @@ TEST(NormalWeighted, NothingToTakeOutGoesToGinac) {
   const ex h = (a * a - b * b) / (a - b);
   ASSERT_TRUE(expr::normal_weighted(h).has_value());
   EXPECT_TRUE(expr::reduced_fraction(h).is_equal(GiNaC::normal(h)));
+}
+
+TEST(DivideBySymbol, GiNaCsAnswerAndForm) {
+  // The same answer as GiNaC::divide and the same quotient, operand for operand (is_equal on
+  // unexpanded forms) and as printed, on products, powers, sums and their expansions, with the
+  // symbol first, last or absent in the polynomial's order of symbols.
+  GiNaC::symbol a("a"), b("b"), c("c"), y("y");
+  const std::vector<ex> polys = {
+      y,
+      3 * y,
+      a,
+      7,
+      0,
+      a * b * y,
+      GiNaC::pow(y, 3) * a,
+      GiNaC::pow(a + y, 2),
+      GiNaC::pow(a * y + b * y, 2),
+      (a + b) * (b + c * y) * y,
+      (a * y + b * y * c + 2 * GiNaC::pow(y, 2) * a) * (a + b),
+      (GiNaC::pow(a, 2) * y + b * c * y - 3 * GiNaC::pow(y, 4) + y * c / 5).expand(),
+      (GiNaC::pow(a, 2) * y + b * c * y - 3 * GiNaC::pow(y, 4) + c / 5).expand(),
+      ((a + b * y) * (c * y + a * b) * (y + 1) * y).expand(),
+      ((a + b * y) * (c * y + a * b) * (y + 1)).expand(),
+      (GiNaC::pow(a, 3) * b * y + a * GiNaC::pow(c, 2) * GiNaC::pow(y, 2) - b * c * y).expand(),
+  };
+  int divisible = 0;
+  for (const ex& p : polys) {
+    ex q, expected;
+    const bool ours = expr::divide_by_symbol(p, y, q);
+    const bool theirs = GiNaC::divide(p, y, expected);
+    ASSERT_EQ(ours, theirs) << p;
+    if (!theirs) continue;
+    ++divisible;
+    EXPECT_TRUE(q.is_equal(expected)) << p << ": " << q << " vs " << expected;
+    EXPECT_EQ(expr::print(q), expr::print(expected)) << p;
+    EXPECT_TRUE((q * y - p).expand().is_zero()) << p;
+  }
+  EXPECT_EQ(divisible, 11);
+  // Not a polynomial with rational coefficients: false (GiNaC throws).
+  ex q;
+  EXPECT_FALSE(expr::divide_by_symbol(GiNaC::sin(a) * y, y, q));
+  EXPECT_FALSE(expr::divide_by_symbol(y / a, y, q));
 }
 
 }  // namespace

@@ -50,4 +50,12 @@ std::optional<GiNaC::ex> normal_weighted(const GiNaC::ex& e, std::size_t min_siz
 // weighing would cost as much.
 GiNaC::ex reduced_fraction(const GiNaC::ex& e, std::size_t min_size = 700);
 
+// GiNaC::divide(a, y, q) for a polynomial a with rational coefficients and a symbol y: the same
+// answer and the same q, which is not expanded (GiNaC's recursive long division in the first
+// symbol of a: the quotients of the coefficients of its powers, times those powers), so that
+// what is printed of it is too. Each level's coefficients are found in one pass over the terms
+// (GiNaC finds one per degree, and subtracts it), and a product or a power fails at once when y,
+// a prime, divides none of its factors. False for anything else.
+bool divide_by_symbol(const GiNaC::ex& a, const GiNaC::symbol& y, GiNaC::ex& q);
+
 }  // namespace idapbc::expr
