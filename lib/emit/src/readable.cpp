@@ -191,6 +191,7 @@ struct FactorCache {
     // (divide gives up on coefficients that are not rational, Pi or sqrt(2): then factor alone.)
     for (const ex& g : irreducible)
       for (ex q; !GiNaC::is_a<GiNaC::numeric>(rest) &&
+                 expr::may_divide(rest, g) &&
                  expr::cas_attempt([&] { return GiNaC::divide(rest, g, q); }).value_or(false);)
         rest = q, known *= g;
     const ex f = GiNaC::is_a<GiNaC::numeric>(rest) ? rest : expr::factor(rest);
@@ -283,7 +284,8 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
       const bool divides =
           GiNaC::is_a<GiNaC::symbol>(b)
               ? expr::divide_by_symbol(num, GiNaC::ex_to<GiNaC::symbol>(b), q)
-              : expr::cas_attempt([&] { return GiNaC::divide(num, b, q); }).value_or(false);
+              : expr::may_divide(num, b) &&
+                    expr::cas_attempt([&] { return GiNaC::divide(num, b, q); }).value_or(false);
       if (!divides) break;
       num = q;
     }
@@ -353,6 +355,24 @@ ex opaque(const ex& e, GiNaC::exmap& named) {
   return e.map(again);
 }
 
+// The symbols e is not a polynomial in (as ex::is_polynomial says, for all of them in one walk):
+// those in a function's arguments, an exponent, or the base of a power whose exponent is not a
+// natural number. `inside`: e is in such a place.
+void non_polynomial_symbols(const ex& e, bool inside, GiNaC::exset& out) {
+  if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    if (inside) out.insert(e);
+    return;
+  }
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    const bool natural = e.op(1).info(GiNaC::info_flags::nonnegint);
+    non_polynomial_symbols(e.op(0), inside || !natural, out);
+    if (!natural) non_polynomial_symbols(e.op(1), true, out);
+    return;
+  }
+  const bool call = inside || GiNaC::is_a<GiNaC::function>(e);
+  for (std::size_t i = 0; i < e.nops(); ++i) non_polynomial_symbols(e.op(i), call, out);
+}
+
 // e collected in the symbols it is a polynomial in (the transcendental sums kept whole, as
 // symbols), each coefficient as one fraction in the sines and cosines of its arguments,
 // numerator and denominator reduced by sin^2 + cos^2 = 1 (at most linear in each sine).
@@ -371,9 +391,11 @@ ex collected_trig_rational(const ex& e0) {
   const auto in_trig = [&](const ex& x) {
     return std::any_of(trig_args.begin(), trig_args.end(), [&](const ex& a) { return a.has(x); });
   };
+  GiNaC::exset not_polynomial;
+  non_polynomial_symbols(e1, false, not_polynomial);
   GiNaC::lst vars;
   for (const ex& x : syms)
-    if (e1.is_polynomial(x) && !in_trig(x)) vars.append(x);
+    if (!not_polynomial.count(x) && !in_trig(x)) vars.append(x);
   TrigSymbols symbols;
   SinCos sc;
   const ex e = trig_as_symbols(e1, trig_args, symbols, sc, back);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <vector>
@@ -437,6 +438,101 @@ bool symbol_quotient(const ex& a, const ex& y, ex& q) {
 bool divide_by_symbol(const ex& a, const GiNaC::symbol& y, ex& q) {
   if (!a.info(GiNaC::info_flags::rational_polynomial)) return false;
   return symbol_quotient(a, y, q);
+}
+
+namespace {
+
+constexpr std::uint64_t kPrime = 2147483647;  // 2^31 - 1
+
+std::uint64_t power_mod(std::uint64_t b, long k) {
+  std::uint64_t r = 1;
+  for (b %= kPrime; k > 0; k >>= 1, b = b * b % kPrime)
+    if (k & 1) r = r * b % kPrime;
+  return r;
+}
+
+// n modulo the prime, for an integer n.
+std::uint64_t residue(const numeric& n) {
+  if (n.is_integer() && GiNaC::abs(n) < numeric(1L << 62)) {
+    const long v = n.to_long() % static_cast<long>(kPrime);
+    return static_cast<std::uint64_t>(v < 0 ? v + static_cast<long>(kPrime) : v);
+  }
+  return static_cast<std::uint64_t>(GiNaC::mod(n, numeric(static_cast<long>(kPrime))).to_long());
+}
+
+// The image of an expanded polynomial in F_p[x] (coefficients by degree), the other symbols at
+// their values in `at` (one is drawn for a symbol met first); false when a term is not a
+// rational multiple of a product of symbols' natural powers, or a denominator vanishes.
+bool image(const ex& p, const ex& x, std::map<ex, std::uint64_t, GiNaC::ex_is_less>& at,
+           std::vector<std::uint64_t>& out) {
+  out.clear();
+  for (std::size_t i = 0; i < (GiNaC::is_exactly_a<GiNaC::add>(p) ? p.nops() : 1); ++i) {
+    const ex t = GiNaC::is_exactly_a<GiNaC::add>(p) ? p.op(i) : p;
+    std::uint64_t value = 1;
+    std::size_t degree = 0;
+    for (std::size_t j = 0; j < (GiNaC::is_exactly_a<GiNaC::mul>(t) ? t.nops() : 1); ++j) {
+      const ex f = GiNaC::is_exactly_a<GiNaC::mul>(t) ? t.op(j) : t;
+      if (GiNaC::is_exactly_a<numeric>(f)) {
+        const numeric& c = GiNaC::ex_to<numeric>(f);
+        if (!c.is_rational()) return false;
+        const std::uint64_t d = residue(c.denom());
+        if (d == 0) return false;
+        value = value * residue(c.numer()) % kPrime * power_mod(d, kPrime - 2) % kPrime;
+        continue;
+      }
+      ex base = f;
+      long k = 1;
+      if (GiNaC::is_exactly_a<GiNaC::power>(f)) {
+        if (!f.op(1).info(GiNaC::info_flags::posint)) return false;
+        base = f.op(0), k = GiNaC::ex_to<numeric>(f.op(1)).to_long();
+      }
+      if (!GiNaC::is_a<GiNaC::symbol>(base)) return false;
+      if (base.is_equal(x)) {
+        degree += static_cast<std::size_t>(k);
+        continue;
+      }
+      auto it = at.find(base);
+      if (it == at.end()) {
+        // Fixed values (a Weyl sequence): the answer never depends on them, only how often the
+        // test is conclusive.
+        const std::uint64_t v = 1 + (at.size() + 1) * 2654435761ULL % (kPrime - 1);
+        it = at.emplace(base, v).first;
+      }
+      value = value * power_mod(it->second, k) % kPrime;
+    }
+    if (out.size() <= degree) out.resize(degree + 1, 0);
+    out[degree] = (out[degree] + value) % kPrime;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool may_divide(const ex& a, const ex& b) {
+  // The main variable: b's first symbol of positive degree.
+  ex x;
+  for (GiNaC::const_preorder_iterator it = b.preorder_begin(); it != b.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it)) {
+      x = *it;
+      break;
+    }
+  if (!GiNaC::is_a<GiNaC::symbol>(x)) return true;
+  std::map<ex, std::uint64_t, GiNaC::ex_is_less> at;
+  std::vector<std::uint64_t> r, d;
+  if (!image(b.expand(), x, at, d) || !image(a.expand(), x, at, r)) return true;
+  while (!d.empty() && d.back() == 0) d.pop_back();
+  if (d.size() < 2 || static_cast<std::size_t>(b.degree(x)) + 1 != d.size()) return true;  // the lead vanished
+  // The remainder of r by d in F_p[x].
+  const std::uint64_t lead_inverse = power_mod(d.back(), kPrime - 2);
+  for (std::size_t top = r.size(); top-- >= d.size();) {
+    const std::uint64_t f = r[top] * lead_inverse % kPrime;
+    if (f == 0) continue;
+    const std::size_t shift = top + 1 - d.size();
+    for (std::size_t j = 0; j < d.size(); ++j) r[shift + j] = (r[shift + j] + (kPrime - f) * d[j]) % kPrime;
+  }
+  for (std::size_t j = 0; j + 1 < d.size() && j < r.size(); ++j)
+    if (r[j] != 0) return false;
+  return true;
 }
 
 }  // namespace idapbc::expr

@@ -176,5 +176,25 @@ TEST(DivideBySymbol, GiNaCsAnswerAndForm) {
   EXPECT_FALSE(expr::divide_by_symbol(y / a, y, q));
 }
 
+TEST(MayDivide, NeverNoWhenItDividesAndNoOnFailures) {
+  // A "no" is a proof (the images modulo a prime do not divide); a product is never refused,
+  // and the failures of the exact division that the images see are refused.
+  GiNaC::symbol a("a"), b("b"), c("c"), s("s");
+  const std::vector<ex> divisors = {a + b, a * b + c * c - 3, GiNaC::pow(s, 2) * a + b / 7 + c,
+                                    a - GiNaC::numeric(2, 3) * b * c, GiNaC::pow(c, 3) + a * s + 1};
+  const std::vector<ex> cofactors = {1, a, b * c - s, GiNaC::pow(a + c, 3), (s - 1) / 5};
+  for (const ex& d : divisors)
+    for (const ex& q : cofactors) {
+      const ex p = (d * q).expand();
+      EXPECT_TRUE(expr::may_divide(p, d)) << p << " / " << d;
+      EXPECT_FALSE(expr::may_divide((p + a * a * c + 1).expand(), d)) << p << " + a^2 c + 1 / " << d;
+      EXPECT_FALSE(expr::may_divide((p * s + b).expand(), d)) << p << " s + b / " << d;
+    }
+  // Not polynomials with rational coefficients: no proof, "may".
+  EXPECT_TRUE(expr::may_divide(GiNaC::sin(a) + b, a + b));
+  EXPECT_TRUE(expr::may_divide(a + b, GiNaC::sqrt(a) + b));
+  EXPECT_TRUE(expr::may_divide(a + b, GiNaC::numeric(3)));
+}
+
 }  // namespace
 }  // namespace idapbc

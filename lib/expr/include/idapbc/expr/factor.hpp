@@ -58,4 +58,13 @@ GiNaC::ex reduced_fraction(const GiNaC::ex& e, std::size_t min_size = 700);
 // a prime, divides none of its factors. False for anything else.
 bool divide_by_symbol(const GiNaC::ex& a, const GiNaC::symbol& y, GiNaC::ex& q);
 
+// False only when b certainly does not divide a, both polynomials with rational coefficients in
+// symbols (true, "may divide", for anything else): their images in F_p[x], the other symbols at
+// fixed values modulo the prime p = 2^31 - 1, x a symbol of b, are divided. If b divided a, the
+// image of b would divide that of a whenever the leading coefficient of b in x and the
+// denominators survive (Gauss's lemma: the quotient of the primitive parts is integral). A
+// failing exact division (GiNaC's divide) takes long divisions of whole polynomials; this
+// takes one pass over the terms.
+bool may_divide(const GiNaC::ex& a, const GiNaC::ex& b);
+
 }  // namespace idapbc::expr
