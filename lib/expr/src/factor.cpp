@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "idapbc/expr/algebra.hpp"
@@ -226,16 +227,19 @@ void collect_variables(const ex& e, GiNaC::exset& vars, GiNaC::exset& inside, bo
   }
 }
 
-using Form = std::vector<numeric>;
+// A linear form in the variables' weights, integer coefficients (exponents add up).
+using Form = std::vector<long>;
 
 // The weight of e as a linear form L in the weights w of the variables (weight(e) = L . w),
 // every sum's terms required to weigh the same: a row L(term) - L(first term) for each, in
-// `rows`. Shared subexpressions are weighed once (kept alive in `seen`: op() of a sum or a
-// product may build a new object each time, whose address a later one could take).
+// `rows` (each row once: the null space is what counts). Shared subexpressions are weighed once
+// (kept alive in `seen`: op() of a sum or a product may build a new object each time, whose
+// address a later one could take). `overflow`: an exponent too large for the forms.
 struct Weigher {
   const std::vector<ex>& vars;
-  std::vector<std::vector<numeric>>& rows;
+  std::set<Form>& rows;
   std::map<const GiNaC::basic*, std::pair<ex, Form>> seen;
+  bool overflow = false;
 
   Form operator()(const ex& e) {
     const std::size_t n = vars.size();
@@ -250,9 +254,14 @@ struct Weigher {
     if (auto it = seen.find(key); it != seen.end()) return it->second.second;
     Form l(n, 0);
     if (GiNaC::is_a<GiNaC::power>(e)) {
-      const numeric k = GiNaC::ex_to<numeric>(e.op(1));
+      const numeric& k = GiNaC::ex_to<numeric>(e.op(1));
       l = (*this)(e.op(0));
-      for (auto& x : l) x *= k;
+      if (GiNaC::abs(k) > numeric(1L << 20)) overflow = true;
+      const long kk = overflow ? 0 : k.to_long();
+      for (auto& x : l) {
+        if (x > (1L << 40) || x < -(1L << 40)) overflow = true;
+        x *= kk;
+      }
     } else if (GiNaC::is_a<GiNaC::mul>(e)) {
       for (std::size_t i = 0; i < e.nops(); ++i) {
         const Form f = (*this)(e.op(i));
@@ -262,11 +271,9 @@ struct Weigher {
       l = (*this)(e.op(0));
       for (std::size_t i = 1; i < e.nops(); ++i) {
         Form f = (*this)(e.op(i));
-        bool same = true;
-        for (std::size_t v = 0; v < n; ++v) same = same && (f[v] - l[v]).is_zero();
-        if (same) continue;
+        if (f == l) continue;
         for (std::size_t v = 0; v < n; ++v) f[v] -= l[v];
-        rows.push_back(std::move(f));
+        rows.insert(std::move(f));
       }
     }
     seen.emplace(key, std::make_pair(e, l));
@@ -326,17 +333,19 @@ std::optional<ex> normal_weighted(const ex& e, std::size_t min_size) {
   if (found.empty() || radical) return std::nullopt;
   const std::vector<ex> vars(found.begin(), found.end());
   const std::size_t n = vars.size();
-  std::vector<std::vector<numeric>> rows;
-  Weigher weigh{vars, rows, {}};
+  std::set<Form> forms;
+  Weigher weigh{vars, forms, {}};
   const Form delta_form = weigh(e);
-  if (rows.empty()) return std::nullopt;  // no sum of two weights: nothing to gain
+  if (forms.empty() || weigh.overflow) return std::nullopt;  // no sum of two weights: nothing to gain
+  std::vector<std::vector<numeric>> rows;
+  for (const Form& f : forms) rows.emplace_back(f.begin(), f.end());
   std::vector<bool> allowed(n);
   for (std::size_t v = 0; v < n; ++v) allowed[v] = GiNaC::is_a<GiNaC::symbol>(vars[v]) && !inside.count(vars[v]);
   const auto unit = unit_weight_of_rows(std::move(rows), n, allowed);
   if (!unit) return std::nullopt;
   const auto& [w, at] = *unit;
   numeric delta = 0;
-  for (std::size_t v = 0; v < n; ++v) delta += delta_form[v] * w[v];
+  for (std::size_t v = 0; v < n; ++v) delta += numeric(delta_form[v]) * w[v];
   // e(x) = v^delta e(v = 1)(x_i v^-w_i), and the normal form of e(v = 1) made homogeneous again
   // has no common factor (nor one v, whose lowest exponents are zero).
   const ex smaller = e.subs(vars[at] == 1, GiNaC::subs_options::no_pattern);
