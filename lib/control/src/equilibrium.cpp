@@ -285,14 +285,25 @@ void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC
     zero = false;
   }
   e.grad_zero = zero;
+  // H_ij(x*) as the derivative in x_j of grad_i with the other coordinates at x* already (far
+  // smaller than grad_i, whose derivative is not needed elsewhere); the derivative of grad_i
+  // itself where that meets a pole.
   std::vector<std::vector<ex>> H(x.size(), std::vector<ex>(x.size()));
-  for (std::size_t i = 0; i < x.size(); ++i)
-    for (std::size_t j = i; j < x.size(); ++j) H[i][j] = H[j][i] = grad[i].diff(x[j]);
-  for (auto& row : H)
-    for (ex& h : row) {
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    GiNaC::exmap others = point;
+    others.erase(x[j]);
+    const GiNaC::exmap own{{x[j], point.count(x[j]) ? point.at(x[j]) : ex(x[j])}};
+    for (std::size_t i = 0; i <= j; ++i) {
       deadline.check();
-      h = at_for_numbers(h, point);
+      ex h;
+      try {
+        h = grad[i].subs(others, GiNaC::subs_options::no_pattern).diff(x[j]).subs(own, GiNaC::subs_options::no_pattern);
+      } catch (const GiNaC::pole_error&) {
+        h = at_for_numbers(grad[i].diff(x[j]), point);
+      }
+      H[i][j] = H[j][i] = h;
     }
+  }
   // The verdict is the exact (or margin-checked) one; the eigenvalues are for people.
   const Definiteness d = positive_definite(H, parameters);
   e.hessian_positive = d.verdict == Definite::positive;

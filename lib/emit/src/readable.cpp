@@ -183,8 +183,15 @@ using SinCos = std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>;
 // (keyed as it stands), and the irreducible factors found so far are divided out of a new base
 // before the rest of it is factored.
 struct FactorCache {
-  std::map<ex, ex, GiNaC::ex_is_less> bases;
+  // A factor of a base, expanded, its negative, and its power; numbers kept as they are.
+  struct Piece {
+    ex base, negated;
+    int times;
+    bool number;
+  };
+  std::map<ex, std::vector<Piece>, GiNaC::ex_is_less> pieces;  // base as it stands -> its factors
   std::vector<ex> irreducible;
+  std::map<ex, ex, GiNaC::ex_is_less> collected;  // a base with its common factors collected
 
   ex factored(const ex& p) {
     ex rest = p, known = 1;
@@ -225,35 +232,39 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
         continue;
       }
       const int k = -GiNaC::ex_to<GiNaC::numeric>(f.op(1)).to_int();
-      auto cached = factored_bases.bases.find(f.op(0));
-      if (cached == factored_bases.bases.end()) {
+      auto cached = factored_bases.pieces.find(f.op(0));
+      if (cached == factored_bases.pieces.end()) {
         const ex reduced = reduce_squares(f.op(0), sc);
         const bool small = expr::tree_size(reduced, kFactorSize) < kFactorSize;
-        cached = factored_bases.bases
-                     .emplace(f.op(0), small ? expr::cas_attempt([&] { return factored_bases.factored(reduced); })
-                                                   .value_or(reduced)
-                                             : reduced)
-                     .first;
+        const ex factored =
+            small ? expr::cas_attempt([&] { return factored_bases.factored(reduced); }).value_or(reduced) : reduced;
+        std::vector<FactorCache::Piece> pieces;
+        for (std::size_t l = 0; l < (GiNaC::is_a<GiNaC::mul>(factored) ? factored.nops() : 1); ++l) {
+          const ex g = GiNaC::is_a<GiNaC::mul>(factored) ? factored.op(l) : factored;
+          ex b = g;
+          int times = 1;
+          if (GiNaC::is_a<GiNaC::power>(g) && GiNaC::is_a<GiNaC::numeric>(g.op(1)) &&
+              GiNaC::ex_to<GiNaC::numeric>(g.op(1)).is_pos_integer())
+            b = g.op(0), times = GiNaC::ex_to<GiNaC::numeric>(g.op(1)).to_int();
+          const bool number = GiNaC::is_a<GiNaC::numeric>(b);
+          if (!number) b = b.expand();
+          pieces.push_back({b, number ? ex(0) : ex(-b), times, number});
+        }
+        cached = factored_bases.pieces.emplace(f.op(0), std::move(pieces)).first;
       }
-      const ex factored = cached->second;
-      for (std::size_t l = 0; l < (GiNaC::is_a<GiNaC::mul>(factored) ? factored.nops() : 1); ++l) {
-        const ex g = GiNaC::is_a<GiNaC::mul>(factored) ? factored.op(l) : factored;
-        ex b = g;
-        int kb = k;
-        if (GiNaC::is_a<GiNaC::power>(g) && GiNaC::is_a<GiNaC::numeric>(g.op(1)) &&
-            GiNaC::ex_to<GiNaC::numeric>(g.op(1)).is_pos_integer())
-          b = g.op(0), kb = k * GiNaC::ex_to<GiNaC::numeric>(g.op(1)).to_int();
-        if (GiNaC::is_a<GiNaC::numeric>(b)) {
-          term.num.push_back(GiNaC::pow(b, -kb));
+      for (const FactorCache::Piece& piece : cached->second) {
+        const int kb = k * piece.times;
+        if (piece.number) {
+          term.num.push_back(GiNaC::pow(piece.base, -kb));
           continue;
         }
-        b = b.expand();
+        // The same base, or its negative (expanded polynomials: b + c = 0 iff c is -b).
         std::size_t at = bases.size();
         for (std::size_t m = 0; m < bases.size() && at == bases.size(); ++m) {
-          if (bases[m].first.is_equal(b)) at = m;
-          else if ((bases[m].first + b).is_zero()) at = m, term.num.push_back(GiNaC::pow(-1, kb));
+          if (bases[m].first.is_equal(piece.base)) at = m;
+          else if (bases[m].first.is_equal(piece.negated)) at = m, term.num.push_back(GiNaC::pow(-1, kb));
         }
-        if (at == bases.size()) bases.emplace_back(b, 0);
+        if (at == bases.size()) bases.emplace_back(piece.base, 0);
         bases[at].second = std::max(bases[at].second, kb);
         term.den.emplace_back(at, kb);
       }
@@ -289,7 +300,9 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
       if (!divides) break;
       num = q;
     }
-    den *= GiNaC::pow(GiNaC::collect_common_factors(b), k);
+    auto c = factored_bases.collected.find(b);
+    if (c == factored_bases.collected.end()) c = factored_bases.collected.emplace(b, GiNaC::collect_common_factors(b)).first;
+    den *= GiNaC::pow(c->second, k);
   }
   return GiNaC::collect_common_factors(num) / den;
 }
