@@ -3,18 +3,17 @@
 #include <algorithm>
 #include <CLI/CLI.hpp>
 
+#include <signal.h>
 #include <sys/resource.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdlib>
 #include <fstream>
-#include <mutex>
 #include <system_error>
-#include <thread>
 #include <iostream>
 
 #include "batch.hpp"
@@ -102,40 +101,52 @@ int run_pdes(const Options& o) {
 
 // The solver stops cooperatively at its deadline, but one GiNaC call cannot
 // be interrupted; a watchdog ends the process one second after the limit so
-// that no input makes the tool run past it (exit 3, nothing unverified).
+// that no input makes the tool run past it (exit 3, nothing unverified). It is
+// a timer signal, not a thread: a process that starts no thread keeps the C
+// library's single-threaded paths (malloc without locks), and starts faster.
+namespace watchdog {
+// What the signal handler writes (set before the timer is armed; write and _exit are
+// async-signal-safe).
+std::string stdout_msg, stderr_msg;
+int exit_code = 0;
+
+extern "C" void expired(int) {
+  (void)!::write(1, stdout_msg.data(), stdout_msg.size());
+  (void)!::write(2, stderr_msg.data(), stderr_msg.size());
+  ::_exit(exit_code);
+}
+}  // namespace watchdog
+
 class Watchdog {
  public:
   Watchdog(double seconds, const Options& o) {
     if (seconds <= 0) return;
-    stdout_msg_ = o.format == "json" ? "{\"status\": \"unsolved\", \"reason\": \"time limit reached\", \"timed_out\": true}\n"
-                                     : "status: unsolved (time limit reached)\n";
-    stderr_msg_ = errors::time_limit({o.spec, 0, 0, ""}, seconds).format() + "\n";
-    thread_ = std::thread([this, seconds] {
-      auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds + 1.0);
-      std::unique_lock<std::mutex> lock(mutex_);
-      if (!cv_.wait_until(lock, end, [this] { return done_; })) {
-        (void)!::write(1, stdout_msg_.data(), stdout_msg_.size());
-        (void)!::write(2, stderr_msg_.data(), stderr_msg_.size());
-        std::_Exit(code(ExitCode::timeout));
-      }
-    });
+    watchdog::stdout_msg = o.format == "json"
+                               ? "{\"status\": \"unsolved\", \"reason\": \"time limit reached\", \"timed_out\": true}\n"
+                               : "status: unsolved (time limit reached)\n";
+    watchdog::stderr_msg = errors::time_limit({o.spec, 0, 0, ""}, seconds).format() + "\n";
+    watchdog::exit_code = code(ExitCode::timeout);
+    struct sigaction sa {};
+    sa.sa_handler = watchdog::expired;
+    sigemptyset(&sa.sa_mask);
+    if (::sigaction(SIGALRM, &sa, nullptr) != 0) return;
+    const double at = seconds + 1.0;
+    itimerval t{};
+    t.it_value.tv_sec = static_cast<time_t>(at);
+    t.it_value.tv_usec = static_cast<suseconds_t>((at - std::floor(at)) * 1e6);
+    armed_ = ::setitimer(ITIMER_REAL, &t, nullptr) == 0;
   }
   ~Watchdog() {
-    if (!thread_.joinable()) return;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      done_ = true;
-    }
-    cv_.notify_all();
-    thread_.join();
+    if (!armed_) return;
+    itimerval off{};
+    ::setitimer(ITIMER_REAL, &off, nullptr);
+    ::signal(SIGALRM, SIG_DFL);
   }
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
 
  private:
-  std::string stdout_msg_, stderr_msg_;
-  std::thread thread_;
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  bool done_ = false;
+  bool armed_ = false;
 };
 
 idapbc::Stage expire_stage(const std::string& name) {

@@ -533,6 +533,38 @@ class Cli(unittest.TestCase):
         self.assertIn("time limit", p.stdout)
         self.assertNotIn("no first integral", p.stdout)
 
+    # The watchdog (one second past --timeout) is a timer signal: when it fires, the process
+    # writes "time limit reached" and exits 3 at once, whatever it is computing. Fired early
+    # here by sending the signal; a run that ends first disarms it.
+    def test_watchdog_ends_the_process_with_exit_3(self):
+        import signal
+        p = subprocess.Popen([BIN, "solve", os.path.join(SPECS, "furuta.yaml"), "--format", "json"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+        def catches_alarm():  # the handler installed (Linux: SigCgt in /proc/PID/status)
+            try:
+                with open(f"/proc/{p.pid}/status") as fh:
+                    caught = next(int(l.split()[1], 16) for l in fh if l.startswith("SigCgt:"))
+                return bool(caught & (1 << (signal.SIGALRM - 1)))
+            except (OSError, StopIteration):
+                return False
+        deadline = time.monotonic() + 30
+        while not catches_alarm() and p.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.001)
+        p.send_signal(signal.SIGALRM)
+        out, err = p.communicate(timeout=60)
+        self.assertEqual(p.returncode, 3, err)
+        self.assertEqual(json.loads(out), {"status": "unsolved", "reason": "time limit reached", "timed_out": True})
+        self.assertIn("error[timeout]: the time limit of 60 s was reached", err)
+        # No watchdog without a limit: the signal's default action ends the process.
+        p = subprocess.Popen([BIN, "solve", os.path.join(SPECS, "furuta.yaml"), "--timeout", "0"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(0.02)
+        p.send_signal(signal.SIGALRM)
+        out, _ = p.communicate(timeout=60)
+        self.assertEqual(p.returncode, -signal.SIGALRM)
+        self.assertEqual(out, "")
+
     # Issue 16: the invariants found before a time limit are kept (partial, verified), not lost.
     # sum x_(i+1)^2 u_i + u_n = 0 (n = 8): its last pairs close at once, the rest takes seconds.
     def test_time_limit_keeps_the_invariants_found(self):
