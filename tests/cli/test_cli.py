@@ -447,11 +447,18 @@ class Cli(unittest.TestCase):
 
     @unittest.skipIf("ASAN_OPTIONS" in os.environ, "the limit is off under AddressSanitizer")
     def test_memory_limit_is_a_clear_error(self):
-        p = run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--memory-limit", "16")
+        # 8 MiB: less address space than the executable maps (the limit caps the address space).
+        p = run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--memory-limit", "8")
         self.assertEqual(p.returncode, 3, p.stderr)
         self.assertEqual(p.stdout, "")
-        self.assertRegex(p.stderr, r"mems_switch.yaml: error\[memory\]: the memory limit of 16 MiB "
+        self.assertRegex(p.stderr, r"mems_switch.yaml: error\[memory\]: the memory limit of 8 MiB "
                                    r"was reached; nothing is reported that was not verified\n$")
+        # Where a thread's stack no longer fits, the region is sampled in place: the same answer.
+        p = run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--memory-limit", "16", "--format", "json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        q = run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--format", "json")
+        strip = lambda j: {k: v for k, v in json.loads(j).items() if k != "timing_ms"}
+        self.assertEqual(strip(p.stdout), strip(q.stdout))
         p = run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--memory-limit", "2048")
         self.assertEqual(p.returncode, 0, p.stderr)
 
