@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <CLI/CLI.hpp>
 
+#include <malloc.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/time.h>
 #include <unistd.h>
@@ -11,6 +13,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <system_error>
@@ -322,11 +325,58 @@ int run_report(const Options& o) {
 #define IDAPBC_ASAN 1
 #endif
 #endif
+// The heap on transparent huge pages. A page fault costs about 16 us on a virtual machine with
+// shadow page tables, and a run touches hundreds of heap pages (a small PDE 100, a mechanical
+// spec with its controller 250). Before any constructor runs (.preinit_array), the break is put
+// on a huge page's boundary and the main arena grown from there by 32 MiB (address space, not
+// memory: a page costs only when touched), never trimmed, with blocks up to 16 MiB taken from
+// it; that range is marked MADV_HUGEPAGE, so that one fault maps 2 MiB. The kernel falls back
+// to small pages when it has no huge one; nothing else changes. Not under AddressSanitizer,
+// whose allocator is its own.
+#ifndef IDAPBC_ASAN
+constexpr std::size_t kHeapReserve = std::size_t{32} << 20;
+
+void huge_page_heap(int, char**, char**) {
+  constexpr std::size_t kHuge = std::size_t{2} << 20;
+  // One arena for every thread (the region's sampling has one): a second arena would reserve
+  // 64 MiB of address space, and under a small --memory-limit the C library then tries that
+  // again, and fails, at every allocation of the thread (an mmap each, 16 times slower).
+  ::mallopt(M_ARENA_MAX, 1);
+  // What is left of the arena's first top (on small pages, mostly untouched) is held too, or the
+  // first blocks would come from it.
+  const std::size_t left = ::mallinfo2().keepcost;
+  if (left > 256 && !std::malloc(left - 128)) return;
+  const auto at = reinterpret_cast<std::uintptr_t>(::sbrk(0));
+  const auto lo = (at + kHuge - 1) & ~(kHuge - 1);
+  if (lo > at && ::sbrk(static_cast<std::intptr_t>(lo - at)) == reinterpret_cast<void*>(-1)) return;
+  if (::mallopt(M_TOP_PAD, static_cast<int>(kHeapReserve)) == 0 || ::mallopt(M_TRIM_THRESHOLD, 1 << 30) == 0 ||
+      ::mallopt(M_MMAP_THRESHOLD, 16 << 20) == 0)
+    return;
+  // A block of almost a huge page, more than the arena's top holds (the C library's start-up
+  // made it): the arena grows from the break (lo) by it and the reserve. It is held for good,
+  // untouched but for its header: what follows it, from the next boundary, is touched first after
+  // the advice (a huge page is only mapped where no small one is yet).
+  void* hold = std::malloc(kHuge - 4096);
+  if (!hold) return;
+  const auto from = (reinterpret_cast<std::uintptr_t>(hold) + 2 * kHuge - 4096 - 1) & ~(kHuge - 1);
+  const auto hi = reinterpret_cast<std::uintptr_t>(::sbrk(0)) & ~(kHuge - 1);
+  if (hi > from) (void)::madvise(reinterpret_cast<void*>(from), hi - from, MADV_HUGEPAGE);
+}
+__attribute__((section(".preinit_array"), used)) void (*const huge_page_heap_at_start)(int, char**, char**) =
+    huge_page_heap;
+#endif
+
 void limit_memory(double mib) {
 #ifndef IDAPBC_ASAN
   if (mib <= 0) return;
   rlimit r{};
   r.rlim_cur = r.rlim_max = static_cast<rlim_t>(mib * 1024 * 1024);
+  // Under a small limit the heap's reserve (huge_page_heap) is given back first: the limit is
+  // on what the run takes, not on that.
+  if (r.rlim_cur < 16 * kHeapReserve) {
+    ::mallopt(M_TOP_PAD, 0);
+    ::malloc_trim(0);
+  }
   ::setrlimit(RLIMIT_AS, &r);
 #else
   (void)mib;
@@ -348,6 +398,7 @@ void common_options(CLI::App* cmd, Options& o, const std::vector<std::string>& f
   cmd->add_option("--memory-limit", o.memory_mib, "Address-space limit in MiB (default 2048; 0: none)")
       ->check(CLI::NonNegativeNumber);
 }
+
 
 }  // namespace
 

@@ -453,6 +453,13 @@ class Cli(unittest.TestCase):
         self.assertEqual(p.stdout, "")
         self.assertRegex(p.stderr, r"mems_switch.yaml: error\[memory\]: the memory limit of 8 MiB "
                                    r"was reached; nothing is reported that was not verified\n$")
+        # Under a limit that leaves a second malloc arena no room, the region's thread shares the
+        # main one: no mmap per allocation (71 000 page faults on furuta, 16 times slower).
+        import resource
+        before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_minflt
+        p = run("solve", os.path.join(SPECS, "furuta.yaml"), "--memory-limit", "64")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertLess(resource.getrusage(resource.RUSAGE_CHILDREN).ru_minflt - before, 5000)
         # Where a thread's stack no longer fits, the region is sampled in place: the same answer.
         p = run("solve", os.path.join(SPECS, "mems_switch.yaml"), "--memory-limit", "16", "--format", "json")
         self.assertEqual(p.returncode, 0, p.stderr)
