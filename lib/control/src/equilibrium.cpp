@@ -45,6 +45,32 @@ ex at_for_numbers(const ex& e, const GiNaC::exmap& point) {
   }
 }
 
+// The Hessian at the point of the function whose gradient is `grad` (in x): entry (i, j) the
+// derivative in x_j of grad_i with the other coordinates at the point already (far smaller than
+// grad_i, whose derivative is not needed elsewhere), then x_j at the point; where that meets a
+// pole, the derivative of grad_i itself at the point (at_for_numbers).
+std::vector<std::vector<ex>> hessian_at(const std::vector<ex>& grad, const std::vector<GiNaC::symbol>& x,
+                                        const GiNaC::exmap& point, const Deadline& deadline) {
+  std::vector<std::vector<ex>> H(x.size(), std::vector<ex>(x.size()));
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    GiNaC::exmap others = point;
+    others.erase(x[j]);
+    const auto own = point.find(x[j]);
+    const GiNaC::exmap at_j{{x[j], own == point.end() ? ex(x[j]) : own->second}};
+    for (std::size_t i = 0; i <= j; ++i) {
+      deadline.check();
+      ex h;
+      try {
+        h = grad[i].subs(others, GiNaC::subs_options::no_pattern).diff(x[j]).subs(at_j, GiNaC::subs_options::no_pattern);
+      } catch (const GiNaC::pole_error&) {
+        h = at_for_numbers(grad[i].diff(x[j]), point);
+      }
+      H[i][j] = H[j][i] = h;
+    }
+  }
+  return H;
+}
+
 // e (a constant once the parameters have their values) is zero to 30 digits, evaluated in 50.
 bool zero_at_values(const ex& e, const GiNaC::exmap& values) {
   Precision digits(50);
@@ -285,25 +311,7 @@ void check_minimum(Equilibrium& e, const GiNaC::ex& H_d, const std::vector<GiNaC
     zero = false;
   }
   e.grad_zero = zero;
-  // H_ij(x*) as the derivative in x_j of grad_i with the other coordinates at x* already (far
-  // smaller than grad_i, whose derivative is not needed elsewhere); the derivative of grad_i
-  // itself where that meets a pole.
-  std::vector<std::vector<ex>> H(x.size(), std::vector<ex>(x.size()));
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    GiNaC::exmap others = point;
-    others.erase(x[j]);
-    const GiNaC::exmap own{{x[j], point.count(x[j]) ? point.at(x[j]) : ex(x[j])}};
-    for (std::size_t i = 0; i <= j; ++i) {
-      deadline.check();
-      ex h;
-      try {
-        h = grad[i].subs(others, GiNaC::subs_options::no_pattern).diff(x[j]).subs(own, GiNaC::subs_options::no_pattern);
-      } catch (const GiNaC::pole_error&) {
-        h = at_for_numbers(grad[i].diff(x[j]), point);
-      }
-      H[i][j] = H[j][i] = h;
-    }
-  }
+  const std::vector<std::vector<ex>> H = hessian_at(grad, x, point, deadline);
   // The verdict is the exact (or margin-checked) one; the eigenvalues are for people.
   const Definiteness d = positive_definite(H, parameters);
   e.hessian_positive = d.verdict == Definite::positive;
