@@ -344,8 +344,9 @@ void huge_page_heap(int, char**, char**) {
   ::mallopt(M_ARENA_MAX, 1);
   // What is left of the arena's first top (on small pages, mostly untouched) is held too, or the
   // first blocks would come from it.
+  static void* held[2] = {nullptr, nullptr};  // for good (reachable, never freed)
   const std::size_t left = ::mallinfo2().keepcost;
-  if (left > 256 && !std::malloc(left - 128)) return;
+  if (left > 256 && !(held[0] = std::malloc(left - 128))) return;
   const auto at = reinterpret_cast<std::uintptr_t>(::sbrk(0));
   const auto lo = (at + kHuge - 1) & ~(kHuge - 1);
   if (lo > at && ::sbrk(static_cast<std::intptr_t>(lo - at)) == reinterpret_cast<void*>(-1)) return;
@@ -356,9 +357,8 @@ void huge_page_heap(int, char**, char**) {
   // made it): the arena grows from the break (lo) by it and the reserve. It is held for good,
   // untouched but for its header: what follows it, from the next boundary, is touched first after
   // the advice (a huge page is only mapped where no small one is yet).
-  void* hold = std::malloc(kHuge - 4096);
-  if (!hold) return;
-  const auto from = (reinterpret_cast<std::uintptr_t>(hold) + 2 * kHuge - 4096 - 1) & ~(kHuge - 1);
+  if (!(held[1] = std::malloc(kHuge - 4096))) return;
+  const auto from = (reinterpret_cast<std::uintptr_t>(held[1]) + 2 * kHuge - 4096 - 1) & ~(kHuge - 1);
   const auto hi = reinterpret_cast<std::uintptr_t>(::sbrk(0)) & ~(kHuge - 1);
   if (hi > from) (void)::madvise(reinterpret_cast<void*>(from), hi - from, MADV_HUGEPAGE);
 }
@@ -398,7 +398,6 @@ void common_options(CLI::App* cmd, Options& o, const std::vector<std::string>& f
   cmd->add_option("--memory-limit", o.memory_mib, "Address-space limit in MiB (default 2048; 0: none)")
       ->check(CLI::NonNegativeNumber);
 }
-
 
 }  // namespace
 

@@ -254,7 +254,7 @@ struct Weigher {
     if (auto it = seen.find(key); it != seen.end()) return it->second.second;
     Form l(n, 0);
     if (GiNaC::is_a<GiNaC::power>(e)) {
-      const numeric& k = GiNaC::ex_to<numeric>(e.op(1));
+      const numeric k = GiNaC::ex_to<numeric>(e.op(1));
       l = (*this)(e.op(0));
       if (GiNaC::abs(k) > numeric(1L << 20)) overflow = true;
       const long kk = overflow ? 0 : k.to_long();
@@ -265,7 +265,10 @@ struct Weigher {
     } else if (GiNaC::is_a<GiNaC::mul>(e)) {
       for (std::size_t i = 0; i < e.nops(); ++i) {
         const Form f = (*this)(e.op(i));
-        for (std::size_t v = 0; v < n; ++v) l[v] += f[v];
+        for (std::size_t v = 0; v < n; ++v) {
+          l[v] += f[v];
+          if (l[v] > (1L << 50) || l[v] < -(1L << 50)) overflow = true;
+        }
       }
     } else {  // a sum
       l = (*this)(e.op(0));

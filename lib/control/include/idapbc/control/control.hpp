@@ -71,7 +71,7 @@ class PendingRegion {
   explicit PendingRegion(std::shared_ptr<State> s) : state_(std::move(s)) {}
   bool has_value() const { return state_ != nullptr; }
   explicit operator bool() const { return has_value(); }
-  const Region& operator*() const;  // waits for the sampling
+  const Region& operator*() const;  // waits for the sampling (has_value() first, as with optional)
   const Region* operator->() const { return &**this; }
 
  private:
