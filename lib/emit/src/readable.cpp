@@ -183,11 +183,10 @@ using SinCos = std::vector<std::pair<GiNaC::symbol, GiNaC::symbol>>;
 // (keyed as it stands), and the irreducible factors found so far are divided out of a new base
 // before the rest of it is factored.
 struct FactorCache {
-  // A factor of a base, expanded, its negative, and its power; numbers kept as they are.
+  // A factor of a base, expanded (a number kept as it is), its negative, and its power.
   struct Piece {
     ex base, negated;
     int times;
-    bool number;
   };
   std::map<ex, std::vector<Piece>, GiNaC::ex_is_less> pieces;  // base as it stands -> its factors
   std::vector<ex> irreducible;
@@ -246,15 +245,14 @@ ex common_fraction(const ex& sum, const SinCos& sc, FactorCache& factored_bases)
           if (GiNaC::is_a<GiNaC::power>(g) && GiNaC::is_a<GiNaC::numeric>(g.op(1)) &&
               GiNaC::ex_to<GiNaC::numeric>(g.op(1)).is_pos_integer())
             b = g.op(0), times = GiNaC::ex_to<GiNaC::numeric>(g.op(1)).to_int();
-          const bool number = GiNaC::is_a<GiNaC::numeric>(b);
-          if (!number) b = b.expand();
-          pieces.push_back({b, number ? ex(0) : ex(-b), times, number});
+          if (!GiNaC::is_a<GiNaC::numeric>(b)) b = b.expand();
+          pieces.push_back({b, -b, times});
         }
         cached = factored_bases.pieces.emplace(f.op(0), std::move(pieces)).first;
       }
       for (const FactorCache::Piece& piece : cached->second) {
         const int kb = k * piece.times;
-        if (piece.number) {
+        if (GiNaC::is_a<GiNaC::numeric>(piece.base)) {
           term.num.push_back(GiNaC::pow(piece.base, -kb));
           continue;
         }
