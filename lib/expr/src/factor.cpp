@@ -422,13 +422,7 @@ bool symbol_quotient(const ex& a, const ex& y, ex& q) {
     q = 0;
     return true;
   }
-  // The coefficients of the powers of x, highest first.
-  std::map<int, GiNaC::exvector, std::greater<int>> parts;
-  for (std::size_t i = 0; i < (GiNaC::is_exactly_a<GiNaC::add>(r) ? r.nops() : 1); ++i) {
-    const ex t = GiNaC::is_exactly_a<GiNaC::add>(r) ? r.op(i) : r;
-    const int d = t.degree(x);
-    parts[d].push_back(t.coeff(x, d));
-  }
+  const auto parts = terms_by_degree(r, x);  // the coefficients of the powers of x, highest first
   GiNaC::exvector v;
   if (x.is_equal(y)) {
     // The coefficient is divided by 1: each power of y lowered by one, none of degree 0 left.

@@ -1,7 +1,6 @@
 // Expansion of sin/cos of sums and small integer multiples (see algebra.hpp).
 #include "idapbc/expr/algebra.hpp"
 
-#include <vector>
 
 namespace idapbc::expr {
 
@@ -99,22 +98,27 @@ GiNaC::ex pythagorean_reduced(const GiNaC::ex& e) {
   return best;
 }
 
+std::map<int, GiNaC::exvector, std::greater<int>> terms_by_degree(const GiNaC::ex& expanded, const GiNaC::ex& x) {
+  std::map<int, GiNaC::exvector, std::greater<int>> out;
+  for (std::size_t i = 0; i < (GiNaC::is_exactly_a<GiNaC::add>(expanded) ? expanded.nops() : 1); ++i) {
+    const GiNaC::ex t = GiNaC::is_exactly_a<GiNaC::add>(expanded) ? expanded.op(i) : expanded;
+    const int n = t.degree(x);
+    out[n].push_back(n == 0 ? t : t.coeff(x, n));
+  }
+  return out;
+}
+
 GiNaC::ex reduce_square_powers(const GiNaC::ex& p, const GiNaC::symbol& s, const GiNaC::ex& square) {
   const GiNaC::ex r = p.expand();
   if (!r.has(s)) return r;
   const int d = r.degree(s);
   if (d < 2) return r;
-  // The coefficient of each power of s, its terms gathered in one pass over the sum (coeff(s, n)
-  // for every n would pass over it d + 1 times).
-  std::vector<GiNaC::exvector> by_power(static_cast<std::size_t>(d) + 1);
-  for (std::size_t i = 0; i < (GiNaC::is_a<GiNaC::add>(r) ? r.nops() : 1); ++i) {
-    const GiNaC::ex t = GiNaC::is_a<GiNaC::add>(r) ? r.op(i) : r;
-    const int n = t.degree(s);
-    by_power[static_cast<std::size_t>(n)].push_back(n == 0 ? t : t.coeff(s, n));
-  }
+  const auto by_power = terms_by_degree(r, s);
   GiNaC::exvector out;
   for (int n = 0; n <= d; ++n) {
-    const GiNaC::ex c = GiNaC::add(by_power[static_cast<std::size_t>(n)]);
+    const auto it = by_power.find(n);
+    if (it == by_power.end()) continue;
+    const GiNaC::ex c = GiNaC::add(it->second);
     if (!c.is_zero()) out.push_back(c * GiNaC::pow(square, n / 2) * GiNaC::pow(s, n % 2));
   }
   return GiNaC::ex(GiNaC::add(out)).expand();

@@ -8,6 +8,8 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -107,6 +109,11 @@ GiNaC::ex pythagorean(const GiNaC::ex& e, bool to_cos);
 // e expanded with sin^2 = 1 - cos^2 (or cos^2 = 1 - sin^2) when that has fewer nodes, else e:
 // cos^2 eps + sin^2 eps becomes eps. Exact; for coefficients that later stages work on.
 GiNaC::ex pythagorean_reduced(const GiNaC::ex& e);
+
+// The terms of an expanded sum grouped by their degree in x, each with x^degree divided out: the
+// coefficients coeff(x, n) of every n, highest first, as the terms that sum to them, in one pass
+// over the sum (coeff for each n would pass over it once per degree).
+std::map<int, GiNaC::exvector, std::greater<int>> terms_by_degree(const GiNaC::ex& expanded, const GiNaC::ex& x);
 
 // The polynomial p in s with every s^n written square^(n div 2) s^(n mod 2), expanded: p reduced
 // by the relation s^2 = square (of a root, or of a sine with square = 1 - cos^2).
