@@ -29,6 +29,8 @@ find_package(Boost 1.74 REQUIRED)  # header-only: Odeint
 # The stages need GiNaC's and CLN's headers; each executable chooses how it links them.
 add_library(idapbc_cas INTERFACE)
 target_include_directories(idapbc_cas INTERFACE ${GINAC_INCLUDE_DIRS} ${CLN_INCLUDE_DIRS})
+target_compile_options(idapbc_cas INTERFACE
+                       "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/lib/expr/include/idapbc/expr/ginac_prelude.hpp")
 add_library(idapbc_cas_shared INTERFACE)
 target_link_libraries(idapbc_cas_shared INTERFACE PkgConfig::GINAC PkgConfig::CLN)
 # GiNaC orders terms by hash values seeded with the addresses of its type descriptors. In a

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <CLI/CLI.hpp>
 
+#include <elf.h>
+#include <link.h>
 #include <malloc.h>
 #include <signal.h>
+#include <sys/auxv.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/time.h>
@@ -336,8 +339,43 @@ int run_report(const Options& o) {
 #ifndef IDAPBC_ASAN
 constexpr std::size_t kHeapReserve = std::size_t{32} << 20;
 
+// The program's own pages mapped in one call each, before any constructor runs: the code
+// (about 1,800 pages, read-only, from the page cache), the writable data past the RELRO part,
+// and the top 96 KiB of the stack. Fault by fault, a small PDE took about 100 faults in the code
+// (each mapping up to 16 pages around it), 20 in the data and 20 on the stack; populated, they
+// cost a fraction of that (about 0.3 ms less of its 4.5 ms). A range the kernel cannot populate
+// (MADV_POPULATE_* is Linux 5.14 on) is left to fault as before.
+#ifndef MADV_POPULATE_READ
+#define MADV_POPULATE_READ 22
+#define MADV_POPULATE_WRITE 23
+#endif
+void populate_image() {
+  constexpr std::uintptr_t kPage = 4096;
+  const auto page_down = [](std::uintptr_t a) { return a & ~(kPage - 1); };
+  const auto page_up = [](std::uintptr_t a) { return (a + kPage - 1) & ~(kPage - 1); };
+  const auto populate = [](std::uintptr_t from, std::uintptr_t to, int how) {
+    if (to > from) (void)::madvise(reinterpret_cast<void*>(from), to - from, how);
+  };
+  const auto* ph = reinterpret_cast<const ElfW(Phdr)*>(::getauxval(AT_PHDR));
+  const unsigned long n = ::getauxval(AT_PHNUM);
+  if (ph == nullptr) return;
+  std::uintptr_t relro_end = 0;  // a static non-PIE executable: addresses are the program's own
+  for (unsigned long i = 0; i < n; ++i)
+    if (ph[i].p_type == PT_GNU_RELRO) relro_end = page_up(ph[i].p_vaddr + ph[i].p_memsz);
+  for (unsigned long i = 0; i < n; ++i) {
+    if (ph[i].p_type != PT_LOAD) continue;
+    const std::uintptr_t from = page_down(ph[i].p_vaddr), to = page_up(ph[i].p_vaddr + ph[i].p_memsz);
+    if (ph[i].p_flags & PF_W) populate(std::max(from, std::min(relro_end, to)), to, MADV_POPULATE_WRITE);
+    else if (ph[i].p_flags & PF_X) populate(from, to, MADV_POPULATE_READ);
+  }
+  char here = 0;
+  const std::uintptr_t top = page_down(reinterpret_cast<std::uintptr_t>(&here));
+  populate(top - (std::uintptr_t{96} << 10), top, MADV_POPULATE_WRITE);
+}
+
 void huge_page_heap(int, char**, char**) {
   constexpr std::size_t kHuge = std::size_t{2} << 20;
+  populate_image();
   // One arena for every thread (the region's sampling has one): a second arena would reserve
   // 64 MiB of address space, and under a small --memory-limit the C library then tries that
   // again, and fails, at every allocation of the thread (an mmap each, 16 times slower).

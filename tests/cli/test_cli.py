@@ -579,6 +579,38 @@ class Cli(unittest.TestCase):
         self.assertEqual(p.returncode, -signal.SIGALRM)
         self.assertEqual(out, "")
 
+    # Issue 16: the executable's code is mapped whole before main (MADV_POPULATE_READ), not page
+    # by page as it is first run: read while idapbc waits for its spec on standard input.
+    @unittest.skipIf("ASAN_OPTIONS" in os.environ, "not under AddressSanitizer")
+    def test_code_is_mapped_at_start(self):
+        p = subprocess.Popen([BIN, "solve", "-"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+        try:
+            def waits_for_input():
+                try:
+                    with open(f"/proc/{p.pid}/syscall") as fh:
+                        return fh.read().split()[0] == "0"  # read(2), on standard input
+                except (OSError, IndexError):
+                    return False
+            deadline = time.monotonic() + 30
+            while not waits_for_input() and p.poll() is None and time.monotonic() < deadline:
+                time.sleep(0.001)
+            self.assertTrue(waits_for_input())
+            code = {}  # the executable's mapping with execute permission: Size and Rss (kB)
+            with open(f"/proc/{p.pid}/smaps") as fh:
+                inside = False
+                for line in fh:
+                    fields = line.split()
+                    if "-" in fields[0] and len(fields) >= 5 and ":" in fields[3]:  # a mapping's head
+                        inside = fields[1].startswith("r-x") and len(fields) == 6 and \
+                            os.path.realpath(fields[5]) == os.path.realpath(BIN)
+                    elif inside and fields[0] in ("Size:", "Rss:"):
+                        code[fields[0]] = int(fields[1])
+            self.assertGreater(code.get("Size:", 0), 1000)
+            self.assertEqual(code.get("Rss:"), code["Size:"])
+        finally:
+            p.communicate("", timeout=60)
+
     # Issue 16: the invariants found before a time limit are kept (partial, verified), not lost.
     # sum x_(i+1)^2 u_i + u_n = 0 (n = 8): its last pairs close at once, the rest takes seconds.
     def test_time_limit_keeps_the_invariants_found(self):
