@@ -15,6 +15,7 @@
 #include <random>
 #include <stdexcept>
 #include <string_view>
+#include <unordered_map>
 
 namespace idapbc::expr {
 
@@ -151,13 +152,108 @@ struct CallArgNormalizer : GiNaC::map_function {
   }
 };
 
+// A builtin function of one real floating argument (nonzero; for log positive), taken directly:
+// for such an argument the function's eval gives just this, after tests for exact special
+// values (multiples of Pi, ...) that a floating number never meets, and which cost exp as
+// much again as the exponential itself at 50 digits. nullptr for the others.
+using NumericFunction = const GiNaC::numeric (*)(const GiNaC::numeric&);
+NumericFunction numeric_function(unsigned serial) {
+  namespace G = GiNaC;
+  const std::pair<unsigned, NumericFunction> table[] = {
+      {G::exp_SERIAL::serial, &G::exp},   {G::log_SERIAL::serial, &G::log},   {G::sin_SERIAL::serial, &G::sin},
+      {G::cos_SERIAL::serial, &G::cos},   {G::tan_SERIAL::serial, &G::tan},   {G::sinh_SERIAL::serial, &G::sinh},
+      {G::cosh_SERIAL::serial, &G::cosh}, {G::tanh_SERIAL::serial, &G::tanh}, {G::abs_SERIAL::serial, &G::abs}};
+  for (const auto& [s, f] : table)
+    if (s == serial) return f;
+  return nullptr;
+}
+
+// f(x) for a builtin function f (by serial) at numbers: directly where numeric_function
+// applies, else by the function's evaluation; nullopt when that leaves no number.
+std::optional<GiNaC::numeric> call_at(unsigned serial, NumericFunction f, const std::vector<GiNaC::numeric>& x) {
+  if (f && x.size() == 1 && x[0].is_real() && !x[0].is_rational() && !x[0].is_zero() &&
+      (serial != GiNaC::log_SERIAL::serial || x[0].is_positive()))
+    return f(x[0]);
+  const GiNaC::ex v = GiNaC::evalf(GiNaC::function(serial, GiNaC::exvector(x.begin(), x.end())));
+  if (!GiNaC::is_a<GiNaC::numeric>(v)) return std::nullopt;
+  return GiNaC::ex_to<GiNaC::numeric>(v);
+}
+
+// The value of an expression at a point (its symbols and unknown calls given numbers), node by
+// node in the numbers' arithmetic: what evalf of the substituted expression computes, without
+// building it. A subtree shared in the expression is evaluated once. nullopt for a node it
+// does not take (a symbol without a value, a function it does not know, a value not a number);
+// throws at a pole, as the substitution does.
+class PointValue {
+ public:
+  explicit PointValue(const GiNaC::exmap& at) : at_(at) {}
+  std::optional<GiNaC::numeric> operator()(const GiNaC::ex& e) {
+    try {
+      return value(e);
+    } catch (const NotTaken&) {
+      return std::nullopt;
+    }
+  }
+
+ private:
+  struct NotTaken {};
+  const GiNaC::exmap& at_;
+  // By the node's address, the node kept with its value: op() of a sum or product makes its
+  // terms afresh, and a freed term's address would be taken by the next.
+  std::unordered_map<const GiNaC::basic*, std::pair<GiNaC::ex, GiNaC::numeric>> done_;
+
+  GiNaC::numeric value(const GiNaC::ex& e) {
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return GiNaC::ex_to<GiNaC::numeric>(e);
+    const GiNaC::basic* key = &GiNaC::ex_to<GiNaC::basic>(e);
+    if (auto it = done_.find(key); it != done_.end()) return it->second.second;
+    GiNaC::numeric r;
+    if (GiNaC::is_a<GiNaC::symbol>(e) || (GiNaC::is_a<GiNaC::function>(e) && !is_builtin_function(e))) {
+      auto it = at_.find(e);
+      if (it == at_.end() || !GiNaC::is_a<GiNaC::numeric>(it->second)) throw NotTaken{};
+      r = GiNaC::ex_to<GiNaC::numeric>(it->second);
+    } else if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+      const bool sum = GiNaC::is_a<GiNaC::add>(e);
+      r = value(e.op(0));
+      for (std::size_t k = 1; k < e.nops(); ++k) r = sum ? r + value(e.op(k)) : r * value(e.op(k));
+    } else if (GiNaC::is_a<GiNaC::power>(e)) {
+      const GiNaC::numeric b = value(e.op(0));
+      if (GiNaC::is_a<GiNaC::numeric>(e.op(1)) && GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_integer()) {
+        r = b.power(GiNaC::ex_to<GiNaC::numeric>(e.op(1)));
+      } else {
+        const GiNaC::ex v = GiNaC::evalf(GiNaC::pow(b, value(e.op(1))));
+        if (!GiNaC::is_a<GiNaC::numeric>(v)) throw NotTaken{};
+        r = GiNaC::ex_to<GiNaC::numeric>(v);
+      }
+    } else if (GiNaC::is_a<GiNaC::constant>(e)) {
+      const GiNaC::ex v = GiNaC::evalf(e);
+      if (!GiNaC::is_a<GiNaC::numeric>(v)) throw NotTaken{};
+      r = GiNaC::ex_to<GiNaC::numeric>(v);
+    } else if (GiNaC::is_a<GiNaC::function>(e)) {  // a builtin one
+      std::vector<GiNaC::numeric> x;
+      for (std::size_t k = 0; k < e.nops(); ++k) x.push_back(value(e.op(k)));
+      const unsigned serial = GiNaC::ex_to<GiNaC::function>(e).get_serial();
+      auto v = call_at(serial, numeric_function(serial), x);
+      if (!v) throw NotTaken{};
+      r = *v;
+    } else {
+      throw NotTaken{};
+    }
+    done_.emplace(key, std::pair(e, r));
+    return r;
+  }
+};
+
 // Values of an expression at random points (call next() with 50 digits set):
 // symbols and unknown function calls (arguments in normal form) get random values.
 class RandomValues {
  public:
-  explicit RandomValues(const GiNaC::ex& e) {
+  explicit RandomValues(const GiNaC::ex& e) : n_(e) {
+    collect(n_, symbols_, calls_);
+    if (calls_.empty()) return;  // nothing to normalize
     CallArgNormalizer norm;
     n_ = norm(e);
+    symbols_.clear();
+    calls_.clear();
     collect(n_, symbols_, calls_);
   }
   // The value at the next point; throws at a pole. The point's coordinates are floating
@@ -169,6 +265,9 @@ class RandomValues {
     for (const auto& s : symbols_) point[s] = GiNaC::numeric(pick_(rng_), 1000).evalf();
     GiNaC::exmap at_calls;  // calls first: subs() substitutes inside arguments before matching
     for (const auto& c : calls_) at_calls[c] = GiNaC::numeric(pick_(rng_), 1000).evalf();
+    GiNaC::exmap all = point;  // symbols and calls, the arguments of calls not evaluated
+    all.insert(at_calls.begin(), at_calls.end());
+    if (auto v = PointValue(all)(n_)) return *v;
     return GiNaC::evalf(n_.subs(at_calls, GiNaC::subs_options::no_pattern)
                             .subs(point, GiNaC::subs_options::no_pattern));
   }
@@ -330,12 +429,16 @@ class CompiledRows {
             break;
           }
           case Kind::powi: v[i] = v[n.args[0]].power(n.value); break;
-          case Kind::call:
+          case Kind::call: {
+            std::vector<GiNaC::numeric> x;
+            for (int a : n.args) x.push_back(v[a]);
+            const auto f = call_at(n.serial, n.direct, x);
+            if (!f) return std::nullopt;
+            v[i] = *f;
+            break;
+          }
           case Kind::other: {
-            GiNaC::exvector args;
-            for (int a : n.args) args.push_back(v[a]);
-            const GiNaC::ex f = GiNaC::evalf(n.kind == Kind::call ? GiNaC::ex(GiNaC::function(n.serial, args))
-                                                                   : GiNaC::pow(args[0], args[1]));
+            const GiNaC::ex f = GiNaC::evalf(GiNaC::pow(v[n.args[0]], v[n.args[1]]));
             if (!GiNaC::is_a<GiNaC::numeric>(f)) return std::nullopt;
             v[i] = GiNaC::ex_to<GiNaC::numeric>(f);
             break;
@@ -355,6 +458,7 @@ class CompiledRows {
       std::vector<int> args;
       GiNaC::numeric value;  // number; the exponent of powi
       unsigned serial;       // call: the function's; constant: its index in constants_
+      NumericFunction direct = nullptr;  // call: numeric_function(serial)
     };
     std::vector<Node> nodes_;
     std::size_t inputs_ = 0;
@@ -387,7 +491,8 @@ class CompiledRows {
         return slot(e, Node{Kind::other, {build(e.op(0)), build(e.op(1))}, 0, 0});
       if (GiNaC::is_a<GiNaC::function>(e) && !GiNaC::is_a<GiNaC::fderivative>(e) && is_builtin_function(e)) {
         for (std::size_t k = 0; k < e.nops(); ++k) args.push_back(build(e.op(k)));
-        return slot(e, Node{Kind::call, std::move(args), 0, GiNaC::ex_to<GiNaC::function>(e).get_serial()});
+        const unsigned serial = GiNaC::ex_to<GiNaC::function>(e).get_serial();
+        return slot(e, Node{Kind::call, std::move(args), 0, serial, numeric_function(serial)});
       }
       throw Unsupported{};  // a symbol that is no input, an unknown's call, ...
     }

@@ -94,6 +94,33 @@ TEST(Algebra, ZeroEvidence) {
   EXPECT_FALSE(expr::zero_evidence(GiNaC::sin(x) - x));
 }
 
+// The numeric test at random points (50 digits, |value| <= 1e-35 at 20 points): the value is
+// taken node by node, shared subtrees once, builtin functions of floats directly. Zeros that
+// need the arithmetic of every kind of node, and near-zeros of 1e-30 that are not zero.
+TEST(Algebra, NumericallyZeroNodeByNode) {
+  GiNaC::symbol a("a"), b("b"), c("c"), q("q"), x("x"), y("y");
+  const GiNaC::ex s = GiNaC::sin(q), co = GiNaC::cos(q), tiny = GiNaC::pow(GiNaC::numeric(10), -30);
+  const GiNaC::ex trig = a * a * s * s + a * a * co * co - a * a;
+  EXPECT_TRUE(expr::numerically_zero(trig));
+  EXPECT_FALSE(expr::numerically_zero(trig + tiny * a * b));
+  // many terms, each a product made afresh by op(): the sum of 28 against its power
+  const GiNaC::ex p = GiNaC::pow(a + b + c, 6);
+  EXPECT_TRUE(expr::numerically_zero(p.expand() - p));
+  EXPECT_FALSE(expr::numerically_zero(p.expand() - p + tiny * c));
+  // exp, log, tanh, abs, Pi and a power with a symbol for exponent
+  EXPECT_TRUE(expr::numerically_zero(GiNaC::exp(b * GiNaC::log(a)) - GiNaC::pow(a, b)));
+  EXPECT_TRUE(expr::numerically_zero(GiNaC::tanh(x) - (GiNaC::exp(2 * x) - 1) / (GiNaC::exp(2 * x) + 1)));
+  EXPECT_TRUE(expr::numerically_zero(GiNaC::abs(x - 3) - GiNaC::sqrt(GiNaC::pow(x - 3, 2))));
+  EXPECT_TRUE(expr::numerically_zero(GiNaC::pow(GiNaC::sin(GiNaC::Pi * x), 2) + GiNaC::pow(GiNaC::cos(GiNaC::Pi * x), 2) - 1));
+  EXPECT_FALSE(expr::numerically_zero(GiNaC::exp(b * GiNaC::log(a)) - GiNaC::pow(a, b) + tiny));
+  // an unknown function's calls: one value per call, whatever form its argument has
+  const unsigned f = GiNaC::function::register_new(GiNaC::function_options("f_node_by_node", 1));
+  const GiNaC::ex f1 = GiNaC::function(f, GiNaC::exvector{(x * x - 1) / (x - 1)});
+  const GiNaC::ex f2 = GiNaC::function(f, GiNaC::exvector{x + 1});
+  EXPECT_TRUE(expr::numerically_zero(y * f1 - y * f2));
+  EXPECT_FALSE(expr::numerically_zero(f1 - GiNaC::function(f, GiNaC::exvector{x + y})));
+}
+
 // Square roots: the normal form takes sqrt(x) as a symbol s; with s^2 = x the identities that
 // need it (a rationalized denominator) are proved, nested roots included. Roots of different
 // bases stay unrelated (at most numeric evidence), and a nonzero is never called zero.
