@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <CLI/CLI.hpp>
 
-#include <elf.h>
 #include <link.h>
 #include <malloc.h>
 #include <signal.h>
-#include <sys/auxv.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/time.h>
@@ -350,27 +348,36 @@ constexpr std::size_t kHeapReserve = std::size_t{32} << 20;
 #define MADV_POPULATE_WRITE 23
 #endif
 void populate_image() {
-  constexpr std::uintptr_t kPage = 4096;
-  const auto page_down = [](std::uintptr_t a) { return a & ~(kPage - 1); };
-  const auto page_up = [](std::uintptr_t a) { return (a + kPage - 1) & ~(kPage - 1); };
-  const auto populate = [](std::uintptr_t from, std::uintptr_t to, int how) {
-    if (to > from) (void)::madvise(reinterpret_cast<void*>(from), to - from, how);
-  };
-  const auto* ph = reinterpret_cast<const ElfW(Phdr)*>(::getauxval(AT_PHDR));
-  const unsigned long n = ::getauxval(AT_PHNUM);
-  if (ph == nullptr) return;
-  std::uintptr_t relro_end = 0;  // a static non-PIE executable: addresses are the program's own
-  for (unsigned long i = 0; i < n; ++i)
-    if (ph[i].p_type == PT_GNU_RELRO) relro_end = page_up(ph[i].p_vaddr + ph[i].p_memsz);
-  for (unsigned long i = 0; i < n; ++i) {
-    if (ph[i].p_type != PT_LOAD) continue;
-    const std::uintptr_t from = page_down(ph[i].p_vaddr), to = page_up(ph[i].p_vaddr + ph[i].p_memsz);
-    if (ph[i].p_flags & PF_W) populate(std::max(from, std::min(relro_end, to)), to, MADV_POPULATE_WRITE);
-    else if (ph[i].p_flags & PF_X) populate(from, to, MADV_POPULATE_READ);
-  }
+  // The executable is the first object dl_iterate_phdr reports; dlpi_addr is its load bias
+  // (0 when it is linked non-PIE, as the static CLI is).
+  (void)::dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void*) {
+        constexpr std::uintptr_t kPage = 4096;
+        const auto page_down = [](std::uintptr_t a) { return a & ~(kPage - 1); };
+        const auto page_up = [](std::uintptr_t a) { return (a + kPage - 1) & ~(kPage - 1); };
+        const auto populate = [](std::uintptr_t from, std::uintptr_t to, int how) {
+          if (to > from) (void)::madvise(reinterpret_cast<void*>(from), to - from, how);
+        };
+        const std::uintptr_t bias = info->dlpi_addr;
+        std::uintptr_t relro_end = 0;  // read-only once relocated: not written
+        for (int i = 0; i < info->dlpi_phnum; ++i) {
+          const auto& ph = info->dlpi_phdr[i];
+          if (ph.p_type == PT_GNU_RELRO) relro_end = page_up(bias + ph.p_vaddr + ph.p_memsz);
+        }
+        for (int i = 0; i < info->dlpi_phnum; ++i) {
+          const auto& ph = info->dlpi_phdr[i];
+          if (ph.p_type != PT_LOAD) continue;
+          const std::uintptr_t from = page_down(bias + ph.p_vaddr), to = page_up(bias + ph.p_vaddr + ph.p_memsz);
+          if (ph.p_flags & PF_W) populate(std::max(from, std::min(relro_end, to)), to, MADV_POPULATE_WRITE);
+          else if (ph.p_flags & PF_X) populate(from, to, MADV_POPULATE_READ);
+        }
+        return 1;  // the executable only
+      },
+      nullptr);
   char here = 0;
-  const std::uintptr_t top = page_down(reinterpret_cast<std::uintptr_t>(&here));
-  populate(top - (std::uintptr_t{96} << 10), top, MADV_POPULATE_WRITE);
+  const std::uintptr_t top = reinterpret_cast<std::uintptr_t>(&here) & ~std::uintptr_t{4095};
+  (void)::madvise(reinterpret_cast<void*>(top - (std::uintptr_t{96} << 10)), std::size_t{96} << 10,
+                  MADV_POPULATE_WRITE);
 }
 
 void huge_page_heap(int, char**, char**) {
