@@ -261,13 +261,13 @@ class RandomValues {
   // arithmetic: exact rationals substituted into a large expression make numbers of
   // thousands of digits before evalf (90 % of a controller check, once).
   GiNaC::ex next() {
-    GiNaC::exmap point;
-    for (const auto& s : symbols_) point[s] = GiNaC::numeric(pick_(rng_), 1000).evalf();
-    GiNaC::exmap at_calls;  // calls first: subs() substitutes inside arguments before matching
-    for (const auto& c : calls_) at_calls[c] = GiNaC::numeric(pick_(rng_), 1000).evalf();
-    GiNaC::exmap all = point;  // symbols and calls, the arguments of calls not evaluated
-    all.insert(at_calls.begin(), at_calls.end());
-    if (auto v = PointValue(all)(n_)) return *v;
+    GiNaC::exmap at;  // the symbols, then the calls (their arguments are not evaluated)
+    for (const auto& s : symbols_) at[s] = GiNaC::numeric(pick_(rng_), 1000).evalf();
+    for (const auto& c : calls_) at[c] = GiNaC::numeric(pick_(rng_), 1000).evalf();
+    if (auto v = PointValue(at)(n_)) return *v;
+    // Else substituted, the calls first: subs() substitutes inside arguments before matching.
+    GiNaC::exmap at_calls, point;
+    for (const auto& [k, v] : at) (GiNaC::is_a<GiNaC::symbol>(k) ? point : at_calls).emplace(k, v);
     return GiNaC::evalf(n_.subs(at_calls, GiNaC::subs_options::no_pattern)
                             .subs(point, GiNaC::subs_options::no_pattern));
   }
