@@ -54,7 +54,8 @@ add_library(idapbc_cas_cli INTERFACE)
 # binary (+1.2 ms). We link crtbegin.o under that name instead (the -B directory below), which
 # leaves the unwinder to find FDEs through PT_GNU_EH_FRAME (--eh-frame-hdr) and dl_iterate_phdr,
 # as in a dynamic executable. Not under the sanitizers, whose runtime must replace libstdc++'s
-# operator new.
+# operator new. The libraries' code is placed first, at a fixed address (library_text.ld): a
+# change of our own code then no longer moves theirs, which alone moved run times by up to 9 %.
 set(IDAPBC_CLI_STATIC_RUNTIME OFF)
 if(IDAPBC_STATIC_CAS AND NOT IDAPBC_FUZZ AND IDAPBC_GINAC_A AND IDAPBC_CLN_A AND IDAPBC_GMP_A)
   target_link_libraries(idapbc_cas_cli INTERFACE ${IDAPBC_GINAC_A} ${IDAPBC_CLN_A} ${IDAPBC_GMP_A}
@@ -76,7 +77,8 @@ if(IDAPBC_STATIC_CAS AND NOT IDAPBC_FUZZ AND IDAPBC_GINAC_A AND IDAPBC_CLN_A AND
     set(IDAPBC_CRT_DIR ${CMAKE_BINARY_DIR}/static-crt)
     file(MAKE_DIRECTORY ${IDAPBC_CRT_DIR})
     file(COPY_FILE ${IDAPBC_CRTBEGIN} ${IDAPBC_CRT_DIR}/crtbeginT.o ONLY_IF_DIFFERENT)
-    target_link_options(idapbc_cas_cli INTERFACE -static -B${IDAPBC_CRT_DIR}/ "LINKER:--eh-frame-hdr")
+    target_link_options(idapbc_cas_cli INTERFACE -static -B${IDAPBC_CRT_DIR}/ "LINKER:--eh-frame-hdr"
+                        "LINKER:-T,${CMAKE_CURRENT_SOURCE_DIR}/apps/idapbc/library_text.ld")
     set(IDAPBC_CLI_STATIC_RUNTIME ON)
     message(STATUS "idapbc: the CLI is linked fully static")
   endif()
@@ -153,6 +155,9 @@ target_link_libraries(idapbc PRIVATE idapbc::pipeline idapbc_cas_cli CLI11::CLI1
 target_compile_definitions(idapbc PRIVATE IDAPBC_VERSION="${PROJECT_VERSION}")
 set_target_properties(idapbc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/apps/idapbc
                                         IDAPBC_STATIC_RUNTIME ${IDAPBC_CLI_STATIC_RUNTIME})
+if(IDAPBC_CLI_STATIC_RUNTIME)
+  set_property(TARGET idapbc APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/idapbc/library_text.ld)
+endif()
 
 if(IDAPBC_FUZZ)
   add_subdirectory(fuzz)
